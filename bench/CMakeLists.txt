@@ -1,0 +1,12 @@
+find_package(benchmark REQUIRED)
+
+# Every bench/bench_*.cpp is one Google Benchmark executable in <build>/bench (none is fine).
+file(GLOB HVSPH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+list(SORT HVSPH_BENCH_SOURCES)
+foreach(source IN LISTS HVSPH_BENCH_SOURCES)
+  get_filename_component(name "${source}" NAME_WE)
+  add_executable(${name} "${source}")
+  target_link_libraries(${name} PRIVATE hvsph::hvsph benchmark::benchmark_main)
+  hvsph_target_warnings(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endforeach()

@@ -1,0 +1,53 @@
+#pragma once
+#include <concepts>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace hvsph {
+
+//! A geometry: `D::dims` (int), `D::Vector` (Eigen fixed-size column), `D::has_geometric_sources`,
+//! `D::kernel_mass(m, x)` (mass in the kernel sums) and `D::volume(m, rho, x)`.
+template <class D>
+concept Dimension = requires(double m, const typename D::Vector& x) {
+  typename D::Vector;
+  { D::dims } -> std::convertible_to<int>;
+  { D::has_geometric_sources } -> std::convertible_to<bool>;
+  { D::kernel_mass(m, x) } -> std::convertible_to<double>;
+  { D::volume(m, m, x) } -> std::convertible_to<double>;
+};
+
+//! A smoothing kernel: `K::support` (radius in units of h), `K::value<dims>(q, h)` = W and
+//! `K::gradient<dims>(q, h)` = dW/dr (≤ 0), with q = r/h.
+template <class K, class D>
+concept Kernel = Dimension<D> && requires(double q, double h) {
+  { K::support } -> std::convertible_to<double>;
+  { K::template value<D::dims>(q, h) } -> std::convertible_to<double>;
+  { K::template gradient<D::dims>(q, h) } -> std::convertible_to<double>;
+};
+
+//! Pressure and sound speed returned together by every equation of state.
+struct EosState {
+  double pressure;
+  double sound_speed;
+};
+
+//! An equation of state p(ρ, e) and c(ρ, e): `eos.state(rho, e)` → EosState.
+template <class E>
+concept EquationOfState = requires(const E& eos, double rho, double e) {
+  { eos.state(rho, e) } -> std::same_as<EosState>;
+};
+
+//! A neighbour search: `build(x, h, support)` finds every pair closer than support·max(h_i, h_j);
+//! `neighbours(i)` lists the j of particle i (never i itself); `cell_order()` is a permutation
+//! that puts particles in memory order of the search (identity if it has none).
+template <class S, class D>
+concept NeighbourSearch =
+    Dimension<D> && requires(S s, const S& cs, const std::vector<typename D::Vector>& x,
+                             const std::vector<double>& h, double support, std::size_t i) {
+      s.build(x, h, support);
+      { cs.neighbours(i) } -> std::convertible_to<std::span<const std::uint32_t>>;
+      { cs.cell_order() } -> std::convertible_to<std::span<const std::uint32_t>>;
+    };
+
+}  // namespace hvsph

@@ -1,0 +1,16 @@
+#pragma once
+//! Umbrella header: every public header of hvsph, nothing else.
+#include "hvsph/version.hpp"
+#include "hvsph/concepts.hpp"
+#include "hvsph/dimension/line.hpp"
+#include "hvsph/kernel/cubic_bspline.hpp"
+#include "hvsph/eos/ideal_gas.hpp"
+#include "hvsph/eos/mie_gruneisen.hpp"
+#include "hvsph/interaction/pair.hpp"
+#include "hvsph/interaction/standard.hpp"
+#include "hvsph/interaction/riemann_contact.hpp"
+#include "hvsph/neighbour/cell_list.hpp"
+#include "hvsph/particles.hpp"
+#include "hvsph/solver.hpp"
+#include "hvsph/analysis/conservation.hpp"
+#include "hvsph/analysis/exact_riemann.hpp"

@@ -1,0 +1,101 @@
+#pragma once
+#include <algorithm>
+#include <cmath>
+
+#include "hvsph/interaction/pair.hpp"
+
+namespace hvsph {
+
+//! Normal velocity U* and pressure p* at the contact point of a pair.
+struct ContactSolution {
+  double u_star;
+  double p_star;
+};
+
+//! Acoustic (linearised) Riemann solution between a left state (U_l, p_l, Z_l) and a right state
+//! (U_r, p_r, Z_r), velocities along the axis from left to right, impedances Z = ρc
+//! (seed eqs. 7-8; Parshikov & Medin 2002, J Comput Phys 180, eq. 31).
+inline ContactSolution acoustic_contact(double u_l, double p_l, double z_l, double u_r, double p_r,
+                                        double z_r) {
+  const double z_sum = z_l + z_r;
+  return {(z_l * u_l + z_r * u_r - (p_r - p_l)) / z_sum,
+          (z_r * p_l + z_l * p_r - z_l * z_r * (u_r - u_l)) / z_sum};
+}
+
+//! First-order contact states: each side of the contact carries its particle's own values (seed).
+struct PiecewiseConstant {
+  static constexpr bool needs_gradients = false;
+  template <Dimension D>
+  using State = PairState<D>;
+};
+
+//! Van Leer's harmonic limiter (van Leer 1974, J Comput Phys 14): limited slope from a particle's
+//! own gradient estimate `own` and the pair's centred difference `centred`; 0 at extrema, and
+//! never more than twice the smaller, so the reconstructed value stays between the two particles.
+inline double van_leer_limit(double own, double centred) {
+  const double product = own * centred;
+  return product > 0.0 ? 2.0 * product / (own + centred) : 0.0;
+}
+
+//! Second-order contact states (beyond the seed): p and U extrapolated from each particle to the
+//! pair midpoint with its SPH gradient, limited on the pair axis against the centred difference
+//! (MUSCL after van Leer 1979, applied pairwise as in Inutsuka 2002, J Comput Phys 179, §3.3,
+//! and Murante et al. 2011, MNRAS 417, §2.3).
+struct LinearReconstruction {
+  static constexpr bool needs_gradients = true;
+  template <Dimension D>
+  using State = PairStateWithGradients<D>;
+};
+
+//! Riemann-contact SPH (seed eqs. 7-13, after Parshikov et al. 2000 and Parshikov & Medin 2002):
+//! the pair exchanges momentum and energy through the contact pressure p* and velocity U*;
+//! no artificial viscosity. `Reconstruction` chooses first order (the seed) or second order.
+template <class Reconstruction = PiecewiseConstant>
+struct RiemannContact {
+  static constexpr bool needs_gradients = Reconstruction::needs_gradients;
+  template <Dimension D>
+  using State = typename Reconstruction::template State<D>;
+
+  //! Contact solution of the pair, with reconstructed states when the policy asks for them.
+  template <Dimension D>
+  ContactSolution contact(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
+    double u_i = axial_velocity(i, g), u_j = axial_velocity(j, g);
+    double p_i = i.p, p_j = j.p;
+    if constexpr (Reconstruction::needs_gradients) {
+      const double half_r = 0.5 * g.r;
+      const double dp = 0.5 * (p_j - p_i), du = 0.5 * (u_j - u_i);
+      p_i += van_leer_limit(half_r * i.grad_p.dot(g.e_ij), dp);
+      p_j -= van_leer_limit(half_r * j.grad_p.dot(g.e_ij), dp);
+      u_i += van_leer_limit(half_r * g.e_ij.dot(i.grad_v * g.e_ij), du);
+      u_j -= van_leer_limit(half_r * g.e_ij.dot(j.grad_v * g.e_ij), du);
+    }
+    return acoustic_contact(u_i, p_i, i.rho * i.c, u_j, p_j, j.rho * j.c);
+  }
+
+  //! Contribution of j to the rates of i (seed eqs. 11-13, with W'_ij/h = dW/dr).
+  template <Dimension D>
+  PairRate<D> rate(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
+    const ContactSolution s = contact<D>(i, j, g);
+    const double u_i = axial_velocity(i, g);
+    const double closing = u_i - s.u_star;
+    const double pressure_factor = 2.0 * j.mass * s.p_star / (i.rho * j.rho) * g.dwdr;
+    PairRate<D> out;
+    out.drho = -2.0 * i.rho * j.mass / j.rho * closing * g.dwdr;  // seed eq. (11)
+    out.dv = pressure_factor * g.e_ij;                               // seed eq. (12)
+    out.de = -pressure_factor * closing;                             // seed eq. (13)
+    return out;
+  }
+
+  //! Signal velocity for the Courant limit (Monaghan 1997).
+  template <Dimension D>
+  double signal_velocity(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
+    return monaghan_signal_velocity<D>(i, j, g);
+  }
+};
+
+//! The seed's first-order Riemann-contact SPH.
+using Riemann = RiemannContact<PiecewiseConstant>;
+//! Riemann-contact SPH with limited linear reconstruction (`riemann2` in the examples).
+using Riemann2 = RiemannContact<LinearReconstruction>;
+
+}  // namespace hvsph

@@ -1,0 +1,116 @@
+#pragma once
+#include <cmath>
+
+#include "hvsph/detail/checks.hpp"
+#include "hvsph/interaction/pair.hpp"
+
+namespace hvsph {
+
+//! Monaghan artificial viscosity (Monaghan & Gingold 1983, J Comput Phys 52; Monaghan 1992,
+//! ARA&A 30, eq. 4.2): Π_ij = (-α c̄ μ + β μ²)/ρ̄ for approaching pairs, else 0,
+//! μ = h̄ v_ij·x_ij/(r² + ε h̄²).
+struct MonaghanViscosity {
+  static constexpr bool enabled = true;
+  double alpha = 1.0;
+  double beta = 2.0;
+  double epsilon = 0.01;  //!< keeps μ finite as r → 0
+
+  MonaghanViscosity() = default;
+  MonaghanViscosity(double alpha_, double beta_, double epsilon_ = 0.01)
+      : alpha(alpha_), beta(beta_), epsilon(epsilon_) {
+    detail::require(std::isfinite(alpha) && alpha >= 0.0, "MonaghanViscosity", "alpha", ">= 0",
+                    alpha);
+    detail::require(std::isfinite(beta) && beta >= 0.0, "MonaghanViscosity", "beta", ">= 0", beta);
+    detail::require_positive("MonaghanViscosity", "epsilon", epsilon);
+  }
+
+  //! Π_ij of Monaghan (1992) eq. 4.2.
+  template <Dimension D>
+  double pi(const PairState<D>& i, const PairState<D>& j, const PairGeometry<D>& g) const {
+    // v_ij·x_ij = -r (U_i - U_j) with x_ij = x_i - x_j = -r e_ij
+    const double vx = -g.r * (axial_velocity(i, g) - axial_velocity(j, g));
+    if (vx >= 0.0) return 0.0;
+    const double mu = g.h_ij * vx / (g.r * g.r + epsilon * g.h_ij * g.h_ij);
+    return (-alpha * 0.5 * (i.c + j.c) * mu + beta * mu * mu) / (0.5 * (i.rho + j.rho));
+  }
+};
+
+//! No artificial viscosity: the term is compiled out.
+struct NoViscosity {
+  static constexpr bool enabled = false;
+  template <Dimension D>
+  double pi(const PairState<D>&, const PairState<D>&, const PairGeometry<D>&) const {
+    return 0.0;
+  }
+};
+
+//! Artificial heat flux after Noh (1987, J Comput Phys 72) in the SPH form of an artificial
+//! conductivity (Price 2008, J Comput Phys 227, eq. 28-29):
+//! de_i/dt += Σ_j m_j α_u v_sig^u (e_i - e_j)/ρ̄_ij · dW/dr,  v_sig^u = sqrt(|p_i - p_j|/ρ̄_ij).
+struct ArtificialConductivity {
+  static constexpr bool enabled = true;
+  double alpha_u = 1.0;
+
+  ArtificialConductivity() = default;
+  explicit ArtificialConductivity(double alpha_u_) : alpha_u(alpha_u_) {
+    detail::require(std::isfinite(alpha_u) && alpha_u >= 0.0, "ArtificialConductivity",
+                    "alpha_u", ">= 0", alpha_u);
+  }
+
+  //! Contribution of j to de_i/dt (Price 2008 eq. 28).
+  template <Dimension D>
+  double energy_rate(const PairState<D>& i, const PairState<D>& j,
+                     const PairGeometry<D>& g) const {
+    const double rho_bar = 0.5 * (i.rho + j.rho);
+    const double v_sig = std::sqrt(std::abs(i.p - j.p) / rho_bar);
+    return j.mass * alpha_u * v_sig * (i.e - j.e) / rho_bar * g.dwdr;
+  }
+};
+
+//! No artificial heat flux: the term is compiled out.
+struct NoHeatFlux {
+  static constexpr bool enabled = false;
+  template <Dimension D>
+  double energy_rate(const PairState<D>&, const PairState<D>&, const PairGeometry<D>&) const {
+    return 0.0;
+  }
+};
+
+//! Standard SPH, the seed's comparison scheme: seed eqs. (4)-(6) with an optional artificial
+//! viscosity and an optional artificial heat flux.
+template <class Viscosity = MonaghanViscosity, class HeatFlux = ArtificialConductivity>
+struct Standard {
+  static constexpr bool needs_gradients = false;
+  template <Dimension D>
+  using State = PairState<D>;
+
+  [[no_unique_address]] Viscosity viscosity{};
+  [[no_unique_address]] HeatFlux heat_flux{};
+
+  //! Contribution of j to the rates of i.
+  template <Dimension D>
+  PairRate<D> rate(const PairState<D>& i, const PairState<D>& j, const PairGeometry<D>& g) const {
+    PairRate<D> out;
+    // ∇_i W_ij = dW/dr (x_i - x_j)/r = -dW/dr e_ij; (v_i - v_j)·∇_i W_ij = -dW/dr (U_i - U_j)
+    const double v_dot_grad = -g.dwdr * (axial_velocity(i, g) - axial_velocity(j, g));
+    double pressure_term = (i.p + j.p) / (i.rho * j.rho);
+    if constexpr (Viscosity::enabled) pressure_term += viscosity.pi(i, j, g);
+    // seed eq. (4), read as m_j ρ_i/ρ_j (physics reference §1)
+    out.drho = j.mass * i.rho / j.rho * v_dot_grad;
+    // seed eq. (5) with Π_ij: dv_i/dt = -Σ m_j ((p_i + p_j)/(ρ_i ρ_j) + Π_ij) ∇_i W_ij
+    out.dv = (j.mass * pressure_term * g.dwdr) * g.e_ij;
+    // seed eq. (6) with Π_ij/2
+    out.de = 0.5 * j.mass * pressure_term * v_dot_grad;
+    if constexpr (HeatFlux::enabled) out.de += heat_flux.energy_rate(i, j, g);
+    return out;
+  }
+
+  //! Signal velocity for the Courant limit (Monaghan 1997).
+  template <Dimension D>
+  double signal_velocity(const PairState<D>& i, const PairState<D>& j,
+                         const PairGeometry<D>& g) const {
+    return monaghan_signal_velocity(i, j, g);
+  }
+};
+
+}  // namespace hvsph

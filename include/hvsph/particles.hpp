@@ -1,0 +1,77 @@
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hvsph/concepts.hpp"
+#include "hvsph/detail/checks.hpp"
+
+namespace hvsph {
+
+//! Structure-of-arrays particle storage: one array per field, index i is particle i.
+//! `id` remembers each particle's index at creation across the solver's reordering.
+template <Dimension D>
+struct Particles {
+  using Vector = typename D::Vector;
+
+  std::vector<Vector> x;              //!< position
+  std::vector<Vector> v;              //!< velocity
+  std::vector<double> m;              //!< mass (per unit area in 1D, of the ring in RZ)
+  std::vector<double> rho;            //!< density
+  std::vector<double> e;              //!< specific internal energy
+  std::vector<double> h;              //!< smoothing length
+  std::vector<std::uint16_t> material;  //!< index into the solver's material table
+  std::vector<std::uint32_t> id;      //!< creation index
+
+  std::size_t size() const { return x.size(); }
+
+  //! Appends one particle; h is set by the solver from its smoothing rule.
+  void add(const Vector& position, const Vector& velocity, double mass, double density,
+           double energy, std::uint16_t material_index = 0) {
+    const auto where = [&](const char* field) {
+      return std::string("Particles::add (particle ") + std::to_string(size()) + ") " + field;
+    };
+    for (int d = 0; d < D::dims; ++d) {
+      detail::require(std::isfinite(position[d]), where("position").c_str(), "coordinate",
+                      "finite", position[d]);
+      detail::require(std::isfinite(velocity[d]), where("velocity").c_str(), "component",
+                      "finite", velocity[d]);
+    }
+    detail::require_positive(where("").c_str(), "mass", mass);
+    detail::require_positive(where("").c_str(), "density", density);
+    detail::require(std::isfinite(energy), where("").c_str(), "internal energy", "finite", energy);
+    x.push_back(position);
+    v.push_back(velocity);
+    m.push_back(mass);
+    rho.push_back(density);
+    e.push_back(energy);
+    h.push_back(0.0);
+    material.push_back(material_index);
+    id.push_back(static_cast<std::uint32_t>(id.size()));
+  }
+
+  //! Reorders every field so that new index k holds old particle order[k].
+  void permute(std::span<const std::uint32_t> order) {
+    permute_field(x, order);
+    permute_field(v, order);
+    permute_field(m, order);
+    permute_field(rho, order);
+    permute_field(e, order);
+    permute_field(h, order);
+    permute_field(material, order);
+    permute_field(id, order);
+  }
+
+ private:
+  template <class T>
+  static void permute_field(std::vector<T>& field, std::span<const std::uint32_t> order) {
+    std::vector<T> out(field.size());
+    for (std::size_t k = 0; k < order.size(); ++k) out[k] = field[order[k]];
+    field.swap(out);
+  }
+};
+
+}  // namespace hvsph

@@ -1,0 +1,70 @@
+find_package(doctest REQUIRED)
+
+# doctest's main(), compiled once and shared by every test executable.
+add_library(hvsph_doctest_main STATIC doctest_main.cpp)
+target_link_libraries(hvsph_doctest_main PUBLIC doctest::doctest)
+target_compile_features(hvsph_doctest_main PUBLIC cxx_std_20)
+hvsph_target_warnings(hvsph_doctest_main)
+
+# One executable (and one CTest test) per tests/test_*.cpp. Label `unit` unless
+# the source declares its own labels with a line such as
+#   // ctest-labels: stability slow
+file(GLOB HVSPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+list(SORT HVSPH_TEST_SOURCES)
+foreach(source IN LISTS HVSPH_TEST_SOURCES)
+  get_filename_component(name "${source}" NAME_WE)
+  add_executable(${name} "${source}")
+  target_link_libraries(${name} PRIVATE hvsph::hvsph doctest::doctest hvsph_doctest_main)
+  hvsph_target_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+
+  set(labels unit)
+  file(STRINGS "${source}" label_lines REGEX "^[ \t]*//[ \t]*ctest-labels:")
+  if(label_lines)
+    set(labels "")
+    foreach(line IN LISTS label_lines)
+      string(REGEX REPLACE "^[ \t]*//[ \t]*ctest-labels:[ \t]*" "" line "${line}")
+      string(STRIP "${line}" line)
+      separate_arguments(line_labels UNIX_COMMAND "${line}")
+      list(APPEND labels ${line_labels})
+    endforeach()
+    list(REMOVE_DUPLICATES labels)
+    if(NOT labels)
+      message(FATAL_ERROR "${source}: empty `// ctest-labels:` line")
+    endif()
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
+endforeach()
+
+# ---------------------------------------------------------------------------
+# Consumer tests: a standalone project that uses hvsph::hvsph (a) from an
+# installed copy found by find_package, (b) via add_subdirectory.
+# ---------------------------------------------------------------------------
+set(HVSPH_CONSUMER_BUILD_TYPE "${CMAKE_BUILD_TYPE}")
+if(NOT HVSPH_CONSUMER_BUILD_TYPE)
+  set(HVSPH_CONSUMER_BUILD_TYPE Release)
+endif()
+set(hvsph_consumer_common_args
+  -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+  -DCXX_FLAGS=${CMAKE_CXX_FLAGS}
+  -DEXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}
+  -DBUILD_TYPE=${HVSPH_CONSUMER_BUILD_TYPE}
+  -DGENERATOR=${CMAKE_GENERATOR})
+
+add_test(NAME consumer_install
+  COMMAND ${CMAKE_COMMAND}
+    ${hvsph_consumer_common_args}
+    -DMODE=install
+    -DHVSPH_BUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-install
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+add_test(NAME consumer_add_subdirectory
+  COMMAND ${CMAKE_COMMAND}
+    ${hvsph_consumer_common_args}
+    -DMODE=add_subdirectory
+    -DHVSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-add-subdirectory
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(consumer_install consumer_add_subdirectory
+  PROPERTIES LABELS "unit;consumer" TIMEOUT 600)

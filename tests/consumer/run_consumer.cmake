@@ -1,0 +1,60 @@
+# Run with `cmake -P`. Builds and runs tests/consumer against hvsph.
+#   MODE=install           install HVSPH_BUILD_DIR into WORK_DIR/prefix, find_package from there
+#   MODE=add_subdirectory  add_subdirectory(HVSPH_SOURCE_DIR)
+# Also: CONSUMER_SOURCE_DIR, WORK_DIR, CXX_COMPILER, and optionally CXX_FLAGS,
+# EXE_LINKER_FLAGS, BUILD_TYPE, GENERATOR.
+cmake_minimum_required(VERSION 3.25)
+
+foreach(var IN ITEMS MODE CONSUMER_SOURCE_DIR WORK_DIR CXX_COMPILER)
+  if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
+    message(FATAL_ERROR "run_consumer.cmake: ${var} must be set")
+  endif()
+endforeach()
+if(NOT BUILD_TYPE)
+  set(BUILD_TYPE Release)
+endif()
+
+set(build_dir "${WORK_DIR}/build")
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+set(configure_args
+  -S "${CONSUMER_SOURCE_DIR}"
+  -B "${build_dir}"
+  "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}"
+  "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}"
+  "-DCMAKE_EXE_LINKER_FLAGS=${EXE_LINKER_FLAGS}"
+  "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}")
+if(GENERATOR)
+  list(APPEND configure_args -G "${GENERATOR}")
+endif()
+
+if(MODE STREQUAL "install")
+  if(NOT HVSPH_BUILD_DIR)
+    message(FATAL_ERROR "run_consumer.cmake: HVSPH_BUILD_DIR must be set for MODE=install")
+  endif()
+  set(prefix "${WORK_DIR}/prefix")
+  message(STATUS "Installing ${HVSPH_BUILD_DIR} to ${prefix}")
+  execute_process(
+    COMMAND "${CMAKE_COMMAND}" --install "${HVSPH_BUILD_DIR}" --prefix "${prefix}"
+    COMMAND_ERROR_IS_FATAL ANY)
+  list(APPEND configure_args "-DCMAKE_PREFIX_PATH=${prefix}" "-DHVSPH_EXPECT_PREFIX=${prefix}")
+elseif(MODE STREQUAL "add_subdirectory")
+  if(NOT HVSPH_SOURCE_DIR)
+    message(FATAL_ERROR "run_consumer.cmake: HVSPH_SOURCE_DIR must be set for MODE=add_subdirectory")
+  endif()
+  list(APPEND configure_args "-DHVSPH_SOURCE_DIR=${HVSPH_SOURCE_DIR}")
+else()
+  message(FATAL_ERROR "run_consumer.cmake: unknown MODE '${MODE}'")
+endif()
+
+message(STATUS "Configuring consumer (${MODE})")
+execute_process(COMMAND "${CMAKE_COMMAND}" ${configure_args} COMMAND_ERROR_IS_FATAL ANY)
+message(STATUS "Building consumer (${MODE})")
+execute_process(COMMAND "${CMAKE_COMMAND}" --build "${build_dir}" --config "${BUILD_TYPE}"
+                COMMAND_ERROR_IS_FATAL ANY)
+
+find_program(consumer_exe hvsph_consumer
+  PATHS "${build_dir}" "${build_dir}/${BUILD_TYPE}" NO_DEFAULT_PATH REQUIRED)
+message(STATUS "Running ${consumer_exe}")
+execute_process(COMMAND "${consumer_exe}" COMMAND_ERROR_IS_FATAL ANY)
