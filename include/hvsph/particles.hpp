@@ -24,25 +24,28 @@ struct Particles {
   std::vector<double> e;              //!< specific internal energy
   std::vector<double> h;              //!< smoothing length
   std::vector<std::uint16_t> material;  //!< index into the solver's material table
+  std::vector<std::uint8_t> held;     //!< 1: a boundary particle, held at its initial ρ, e, v
   std::vector<std::uint32_t> id;      //!< creation index
 
   std::size_t size() const { return x.size(); }
 
-  //! Appends one particle; h is set by the solver from its smoothing rule.
+  //! Appends one particle; h is set by the solver from its smoothing rule. A held particle
+  //! (a boundary layer standing for the rest of an infinite tube) keeps its ρ, e and v and moves
+  //! with that constant velocity.
   void add(const Vector& position, const Vector& velocity, double mass, double density,
-           double energy, std::uint16_t material_index = 0) {
+           double energy, std::uint16_t material_index = 0, bool held_state = false) {
     const auto where = [&](const char* field) {
       return std::string("Particles::add (particle ") + std::to_string(size()) + ") " + field;
     };
     for (int d = 0; d < D::dims; ++d) {
-      detail::require(std::isfinite(position[d]), where("position").c_str(), "coordinate",
+      detail::require(std::isfinite(position[d]), where("position"), "coordinate",
                       "finite", position[d]);
-      detail::require(std::isfinite(velocity[d]), where("velocity").c_str(), "component",
+      detail::require(std::isfinite(velocity[d]), where("velocity"), "component",
                       "finite", velocity[d]);
     }
-    detail::require_positive(where("").c_str(), "mass", mass);
-    detail::require_positive(where("").c_str(), "density", density);
-    detail::require(std::isfinite(energy), where("").c_str(), "internal energy", "finite", energy);
+    detail::require_positive(where(""), "mass", mass);
+    detail::require_positive(where(""), "density", density);
+    detail::require(std::isfinite(energy), where(""), "internal energy", "finite", energy);
     x.push_back(position);
     v.push_back(velocity);
     m.push_back(mass);
@@ -50,6 +53,7 @@ struct Particles {
     e.push_back(energy);
     h.push_back(0.0);
     material.push_back(material_index);
+    held.push_back(held_state ? 1 : 0);
     id.push_back(static_cast<std::uint32_t>(id.size()));
   }
 
@@ -62,6 +66,7 @@ struct Particles {
     permute_field(e, order);
     permute_field(h, order);
     permute_field(material, order);
+    permute_field(held, order);
     permute_field(id, order);
   }
 

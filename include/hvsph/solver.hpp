@@ -95,8 +95,8 @@ class Solver {
     if (materials_.empty()) throw std::invalid_argument("Solver: materials must not be empty");
     for (std::size_t i = 0; i < particles_.size(); ++i) {
       detail::require(particles_.material[i] < materials_.size(), "Solver",
-                      ("particles.material[" + std::to_string(i) + "]").c_str(),
-                      ("< " + std::to_string(materials_.size())).c_str(), particles_.material[i]);
+                      "particles.material[" + std::to_string(i) + "]",
+                      "< " + std::to_string(materials_.size()), particles_.material[i]);
     }
     reorder();
     initial_budget_ = budget();
@@ -147,6 +147,7 @@ class Solver {
     HVSPH_PARALLEL_FOR
     for (std::size_t i = 0; i < n; ++i) {
       particles_.x[i] += dt * particles_.v[i];
+      if (particles_.held[i]) continue;
       particles_.v[i] += dt * rates_.dv[i];
       particles_.rho[i] += dt * rates_.drho[i];
       particles_.e[i] += dt * rates_.de[i];
@@ -156,6 +157,7 @@ class Solver {
     HVSPH_PARALLEL_FOR
     for (std::size_t i = 0; i < n; ++i) {
       particles_.x[i] = 0.5 * (x0_[i] + particles_.x[i] + dt * particles_.v[i]);
+      if (particles_.held[i]) continue;
       particles_.v[i] = 0.5 * (v0_[i] + particles_.v[i] + dt * rates_.dv[i]);
       particles_.rho[i] = 0.5 * (rho0_[i] + particles_.rho[i] + dt * rates_.drho[i]);
       particles_.e[i] = 0.5 * (e0_[i] + particles_.e[i] + dt * rates_.de[i]);
@@ -228,9 +230,13 @@ class Solver {
     if (!(g.r > 0.0)) return false;
     g.e_ij = dx / g.r;
     const double hi = particles_.h[i], hj = particles_.h[j];
+    g.h_ij = 0.5 * (hi + hj);
+#ifdef HVSPH_HBAR
+    g.dwdr = K::template gradient<D::dims>(g.r / g.h_ij, g.h_ij);
+#else
     g.dwdr = 0.5 * (K::template gradient<D::dims>(g.r / hi, hi) +
                     K::template gradient<D::dims>(g.r / hj, hj));
-    g.h_ij = 0.5 * (hi + hj);
+#endif
     return true;
   }
 
@@ -313,6 +319,7 @@ class Solver {
     info.acceleration_dt = std::numeric_limits<double>::infinity();
     std::size_t courant_particle = 0, acceleration_particle = 0;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
+      if (particles_.held[i]) continue;
       const double h = particles_.h[i];
       const double dt_c = settings_.courant * h / signal_[i];
       if (dt_c < info.courant_dt) {

@@ -1,0 +1,30 @@
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <span>
+#include <vector>
+
+namespace hvsph {
+
+//! L1 error (1/(B - A)) ∫_A^B |q - q_exact| dx of particle values q_i at x_i, with each particle
+//! standing for its 1D Voronoi cell (midpoints to its neighbours) clipped to [A, B].
+template <class Exact>
+double l1_error(std::span<const double> x, std::span<const double> q, double a, double b,
+                Exact&& q_exact) {
+  std::vector<std::size_t> order(x.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return x[i] < x[j]; });
+  double sum = 0.0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t i = order[k];
+    const double lo = k == 0 ? -std::numeric_limits<double>::infinity() : 0.5 * (x[order[k - 1]] + x[i]);
+    const double hi = k + 1 == order.size() ? std::numeric_limits<double>::infinity() : 0.5 * (x[i] + x[order[k + 1]]);
+    const double width = std::min(hi, b) - std::max(lo, a);
+    if (width > 0.0) sum += width * std::abs(q[i] - q_exact(x[i]));
+  }
+  return sum / (b - a);
+}
+
+}  // namespace hvsph
