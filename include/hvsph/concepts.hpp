@@ -40,7 +40,8 @@ concept EquationOfState = requires(const E& eos, double rho, double e) {
 
 //! A neighbour search: `build(x, h, support)` finds every pair closer than support·max(h_i, h_j);
 //! `neighbours(i)` lists the j of particle i (never i itself); `cell_order()` is a permutation
-//! that puts particles in memory order of the search (identity if it has none).
+//! that puts particles in memory order of the search (identity if it has none); `pair_count()`
+//! the number of directed pairs found.
 template <class S, class D>
 concept NeighbourSearch =
     Dimension<D> && requires(S s, const S& cs, const std::vector<typename D::Vector>& x,
@@ -48,6 +49,7 @@ concept NeighbourSearch =
       s.build(x, h, support);
       { cs.neighbours(i) } -> std::convertible_to<std::span<const std::uint32_t>>;
       { cs.cell_order() } -> std::convertible_to<std::span<const std::uint32_t>>;
+      { cs.pair_count() } -> std::convertible_to<std::size_t>;
     };
 
 }  // namespace hvsph

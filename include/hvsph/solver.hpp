@@ -117,6 +117,9 @@ class Solver {
   Budget<D> budget() const { return budget_of(particles_); }
   const Budget<D>& initial_budget() const { return initial_budget_; }
 
+  //! Directed neighbour pairs (i, j) of the last rate evaluation.
+  std::size_t pair_count() const { return search_.pair_count(); }
+
   //! Pressure of particle i from its material's EOS.
   double pressure(std::size_t i) const { return eos_state(i).pressure; }
   //! Sound speed of particle i from its material's EOS.
@@ -231,12 +234,10 @@ class Solver {
     g.e_ij = dx / g.r;
     const double hi = particles_.h[i], hj = particles_.h[j];
     g.h_ij = 0.5 * (hi + hj);
-#ifdef HVSPH_HBAR
-    g.dwdr = K::template gradient<D::dims>(g.r / g.h_ij, g.h_ij);
-#else
+    // Mean of the two kernels' slopes (Hernquist & Katz 1989, ApJS 70, eq. 2.10): symmetric in
+    // (i, j), so momentum and energy are conserved pair by pair.
     g.dwdr = 0.5 * (K::template gradient<D::dims>(g.r / hi, hi) +
                     K::template gradient<D::dims>(g.r / hj, hj));
-#endif
     return true;
   }
 
@@ -298,7 +299,7 @@ class Solver {
         gp += (volume * (pressure_[j] - pressure_[i])) * grad_w;
         gv += volume * (particles_.v[j] - particles_.v[i]) * grad_w.transpose();
       }
-      Matrix inverse;
+      Matrix inverse = Matrix::Zero();
       bool invertible = false;
       if constexpr (D::dims == 1) {
         invertible = std::abs(m(0, 0)) > 0.0;

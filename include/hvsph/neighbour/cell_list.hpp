@@ -174,6 +174,7 @@ class BruteForceSearch {
   }
   std::span<const std::uint32_t> neighbours(std::size_t i) const { return lists_.of(i); }
   std::span<const std::uint32_t> cell_order() const { return order_; }
+  std::size_t pair_count() const { return lists_.indices.size(); }
 
  private:
   std::vector<std::uint32_t> order_;

@@ -116,4 +116,55 @@ struct ShockTube {
   }
 };
 
+//! A named shock-tube case.
+struct ShockTubeCase {
+  const char* name;
+  const char* description;
+  ShockTube tube;
+};
+
+//! The shock tubes of the examples and studies. Units: the seed cases in mm, µs, g/cm³, GPa, km/s,
+//! MJ/kg (physics reference §1 and §4); Toro's cases (Toro 2009, Table 4.1; LeBlanc: Liska &
+//! Wendroff 2003) dimensionless.
+inline std::vector<ShockTubeCase> shock_tube_cases() {
+  const auto tube = [](GasState l, GasState r, double gamma, double x0, double a, double b,
+                       double t_end, int n) {
+    ShockTube t;
+    t.left = l;
+    t.right = r;
+    t.gamma_left = t.gamma_right = gamma;
+    t.x0 = x0;
+    t.domain_lo = a;
+    t.domain_hi = b;
+    t.t_end = t_end;
+    t.particles = n;
+    return t;
+  };
+  const double leblanc_gamma = 5.0 / 3.0;
+  return {
+      {"seed", "seed §3 as printed, 3 | 1 GPa; its waves leave ±6 mm by 4 µs, so on ±12 mm",
+       tube({1.5, 0, 3}, {1.2, 0, 1}, 3.0, 0.0, -12.0, 12.0, 4.0, 3200)},
+      {"seed-kbar", "seed §3 read as 3e9 | 1e9 dyn/cm² = 0.3 | 0.1 GPa on the seed's ±6 mm",
+       tube({1.5, 0, 0.3}, {1.2, 0, 0.1}, 3.0, 0.0, -6.0, 6.0, 4.0, 1600)},
+      {"sod", "Sod (Toro test 1)", tube({1, 0, 1}, {0.125, 0, 0.1}, 1.4, 0.5, 0, 1, 0.2, 1000)},
+      {"123", "Toro test 2, two rarefactions, near vacuum",
+       tube({1, -2, 0.4}, {1, 2, 0.4}, 1.4, 0.5, 0, 1, 0.15, 1000)},
+      {"blast-left", "Toro test 3, left half of the blast-wave problem",
+       tube({1, 0, 1000}, {1, 0, 0.01}, 1.4, 0.5, 0, 1, 0.012, 1000)},
+      {"leblanc", "LeBlanc: density ratio 1000, energy ratio 1e6",
+       tube({1, 0, (leblanc_gamma - 1) * 1.0 * 0.1}, {1e-3, 0, (leblanc_gamma - 1) * 1e-3 * 1e-7},
+            leblanc_gamma, 3.0, 0, 9, 6.0, 1000)},
+  };
+}
+
+//! The case called `name`; throws std::invalid_argument listing the known names.
+inline ShockTubeCase shock_tube_case(const std::string& name) {
+  std::string known;
+  for (const ShockTubeCase& c : shock_tube_cases()) {
+    if (name == c.name) return c;
+    known += (known.empty() ? "" : ", ") + std::string(c.name);
+  }
+  throw std::invalid_argument("unknown case '" + name + "' (known: " + known + ")");
+}
+
 }  // namespace hvsph
