@@ -33,7 +33,10 @@ foreach(source IN LISTS HVSPH_TEST_SOURCES)
       message(FATAL_ERROR "${source}: empty `// ctest-labels:` line")
     endif()
   endif()
-  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
+  # Passive OpenMP waits: under `ctest -j2` on two cores, spinning barriers of concurrent test
+  # processes would slow each other by orders of magnitude; results do not depend on it.
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 600
+                       ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endforeach()
 
 # ---------------------------------------------------------------------------

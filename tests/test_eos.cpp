@@ -12,6 +12,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 using hvsph::IdealGas;
@@ -114,12 +115,12 @@ TEST_CASE("IdealGas: default is gamma 1.4; negative e is floored to p = 0, c = 0
 }
 
 TEST_CASE("IdealGas: gamma <= 1 or not finite is rejected, naming gamma and the value") {
-  for (const double bad : {1.0, 0.5, -2.0}) {
-    const std::string what = what_of([&] { IdealGas g(bad); (void)g; });
+  const std::vector<std::pair<double, std::string>> bad{{1.0, "1"}, {0.5, "0.5"}, {-2.0, "-2"}};
+  for (const auto& [gamma, text] : bad) {
+    const std::string what = what_of([&] { IdealGas g(gamma); (void)g; });
     CAPTURE(what);
-    CHECK(contains(what, "IdealGas"));
-    CHECK(contains(what, "gamma"));
-    CHECK(contains(what, hvsph::detail::to_text(bad)));
+    CHECK(contains(what, "IdealGas: gamma must"));
+    CHECK(contains(what, "got " + text));
   }
   const std::string what_nan =
       what_of([] { IdealGas g(std::numeric_limits<double>::quiet_NaN()); (void)g; });

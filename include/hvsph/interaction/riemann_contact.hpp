@@ -47,10 +47,25 @@ struct LinearReconstruction {
   using State = PairStateWithGradients<D>;
 };
 
+//! Continuity through the contact velocity, seed eq. (11): dρ_i/dt = -2ρ_i Σ (m_j/ρ_j)(U_i - U*) W'/h.
+//! U* carries the pressure term -(p_j - p_i)/(Z_i + Z_j), a diffusion of density that lets ρ
+//! drift from the particles' spacing after a strong start-up (docs/accuracy-cost.md).
+struct ContactContinuity {
+  static constexpr bool kinematic = false;
+};
+
+//! Continuity through the particles' own velocities, seed eq. (4): dρ_i/dt = ρ_i Σ (m_j/ρ_j)
+//! (v_i - v_j)·∇_i W_ij (beyond the seed for the Riemann scheme): ρ follows the particle spacing.
+//! Momentum and energy are the seed's eqs. (12)-(13) either way, so both are still conserved.
+struct KinematicContinuity {
+  static constexpr bool kinematic = true;
+};
+
 //! Riemann-contact SPH (seed eqs. 7-13, after Parshikov et al. 2000 and Parshikov & Medin 2002):
 //! the pair exchanges momentum and energy through the contact pressure p* and velocity U*;
-//! no artificial viscosity. `Reconstruction` chooses first order (the seed) or second order.
-template <class Reconstruction = PiecewiseConstant>
+//! no artificial viscosity. `Reconstruction` chooses first order (the seed) or second order;
+//! `Continuity` the seed's eq. (11) or the kinematic eq. (4).
+template <class Reconstruction = PiecewiseConstant, class Continuity = ContactContinuity>
 struct RiemannContact {
   static constexpr bool needs_gradients = Reconstruction::needs_gradients;
   template <Dimension D>
@@ -80,7 +95,11 @@ struct RiemannContact {
     const double closing = u_i - s.u_star;
     const double pressure_factor = 2.0 * j.mass * s.p_star / (i.rho * j.rho) * g.dwdr;
     PairRate<D> out;
-    out.drho = -2.0 * i.rho * j.mass / j.rho * closing * g.dwdr;  // seed eq. (11)
+    if constexpr (Continuity::kinematic) {
+      out.drho = -i.rho * j.mass / j.rho * (u_i - axial_velocity(j, g)) * g.dwdr;  // seed eq. (4)
+    } else {
+      out.drho = -2.0 * i.rho * j.mass / j.rho * closing * g.dwdr;  // seed eq. (11)
+    }
     out.dv = pressure_factor * g.e_ij;                               // seed eq. (12)
     out.de = -pressure_factor * closing;                             // seed eq. (13)
     return out;
@@ -97,5 +116,7 @@ struct RiemannContact {
 using Riemann = RiemannContact<PiecewiseConstant>;
 //! Riemann-contact SPH with limited linear reconstruction (`riemann2` in the examples).
 using Riemann2 = RiemannContact<LinearReconstruction>;
+//! First-order Riemann-contact SPH with the kinematic continuity equation (`riemann-kc`).
+using RiemannKinematic = RiemannContact<PiecewiseConstant, KinematicContinuity>;
 
 }  // namespace hvsph

@@ -1,0 +1,282 @@
+// Tests for hvsph::CellList against the O(N²) hvsph::BruteForceSearch: identical neighbour
+// sets on random, clustered and degenerate particle sets with spread smoothing lengths, in
+// 1, 2 and 3 dimensions; cell_order() is a permutation; the lists obey the contract of
+// concepts.hpp (no self, no duplicates, symmetric, exactly the pairs closer than
+// support·max(h_i, h_j)).
+#include <doctest/doctest.h>
+
+#include <hvsph/concepts.hpp>
+#include <hvsph/dimension/line.hpp>
+#include <hvsph/neighbour/cell_list.hpp>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+//! Minimal 2D planar geometry for the search (the search only uses dims and Vector).
+struct Plane {
+  static constexpr int dims = 2;
+  using Vector = Eigen::Vector2d;
+  static constexpr bool has_geometric_sources = false;
+  static double kernel_mass(double m, const Vector&) { return m; }
+  static double volume(double m, double rho, const Vector&) { return m / rho; }
+};
+
+//! Minimal 3D geometry.
+struct Space {
+  static constexpr int dims = 3;
+  using Vector = Eigen::Vector3d;
+  static constexpr bool has_geometric_sources = false;
+  static double kernel_mass(double m, const Vector&) { return m; }
+  static double volume(double m, double rho, const Vector&) { return m / rho; }
+};
+
+static_assert(hvsph::Dimension<Plane>);
+static_assert(hvsph::Dimension<Space>);
+static_assert(hvsph::NeighbourSearch<hvsph::CellList<hvsph::Line>, hvsph::Line>);
+static_assert(hvsph::NeighbourSearch<hvsph::CellList<Plane>, Plane>);
+static_assert(hvsph::NeighbourSearch<hvsph::CellList<Space>, Space>);
+static_assert(hvsph::NeighbourSearch<hvsph::BruteForceSearch<Space>, Space>);
+
+template <class D>
+struct Cloud {
+  std::string name;
+  std::vector<typename D::Vector> x;
+  std::vector<double> h;
+};
+
+template <class S>
+std::vector<std::uint32_t> sorted_neighbours(const S& search, std::size_t i) {
+  const auto span = search.neighbours(i);
+  std::vector<std::uint32_t> out(span.begin(), span.end());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+//! Random point sets of several kinds; smoothing lengths log-uniform over `h_decades` decades.
+template <class D>
+std::vector<Cloud<D>> clouds(std::uint32_t seed) {
+  using Vector = typename D::Vector;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const auto uniform_point = [&](double lo, double hi) {
+    Vector p;
+    for (int d = 0; d < D::dims; ++d) p[d] = lo + (hi - lo) * unit(rng);
+    return p;
+  };
+  const auto log_uniform = [&](double lo, double decades) {
+    return lo * std::pow(10.0, decades * unit(rng));
+  };
+  // ~ the same mean number of neighbours in each dimension
+  const int n = D::dims == 1 ? 600 : (D::dims == 2 ? 900 : 1200);
+  const double spacing = 1.0 / std::pow(static_cast<double>(n), 1.0 / D::dims);
+  std::vector<Cloud<D>> out;
+
+  {  // uniform, equal h
+    Cloud<D> c{"uniform, equal h", {}, {}};
+    for (int i = 0; i < n; ++i) {
+      c.x.push_back(uniform_point(0.0, 1.0));
+      c.h.push_back(1.3 * spacing);
+    }
+    out.push_back(c);
+  }
+  for (const double decades : {0.5, 1.0, 2.0}) {  // uniform, spread h
+    Cloud<D> c{"uniform, h over " + std::to_string(decades) + " decades", {}, {}};
+    for (int i = 0; i < n; ++i) {
+      c.x.push_back(uniform_point(-3.0, 2.0));
+      c.h.push_back(log_uniform(0.3 * spacing, decades));
+    }
+    out.push_back(c);
+  }
+  {  // clustered: a few tight Gaussian clusters plus a sparse background, h following density
+    Cloud<D> c{"clustered", {}, {}};
+    std::vector<Vector> centres;
+    for (int k = 0; k < 5; ++k) centres.push_back(uniform_point(0.0, 10.0));
+    for (int i = 0; i < n; ++i) {
+      if (i % 10 == 0) {
+        c.x.push_back(uniform_point(0.0, 10.0));
+        c.h.push_back(log_uniform(0.5, 0.5));
+      } else {
+        Vector p = centres[static_cast<std::size_t>(i) % centres.size()];
+        for (int d = 0; d < D::dims; ++d) p[d] += 0.05 * normal(rng);
+        c.x.push_back(p);
+        c.h.push_back(log_uniform(0.01, 1.0));
+      }
+    }
+    out.push_back(c);
+  }
+  {  // duplicates: every point appears two or three times, with different h
+    Cloud<D> c{"duplicates", {}, {}};
+    while (static_cast<int>(c.x.size()) < n) {
+      const Vector p = uniform_point(0.0, 1.0);
+      const int copies = 2 + static_cast<int>(c.x.size() % 2);
+      for (int k = 0; k < copies; ++k) {
+        c.x.push_back(p);
+        c.h.push_back(log_uniform(0.5 * spacing, 1.0));
+      }
+    }
+    out.push_back(c);
+  }
+  {  // one giant h among small ones (cells sized by the largest)
+    Cloud<D> c{"one large h", {}, {}};
+    for (int i = 0; i < n; ++i) {
+      c.x.push_back(uniform_point(0.0, 1.0));
+      c.h.push_back(i == n / 2 ? 0.3 : 0.8 * spacing);
+    }
+    out.push_back(c);
+  }
+  // Lattices of spacing 0.25 (exact in binary), every particle on a cell boundary. With
+  // h = 0.125 the reach 2h equals the spacing, so no pair qualifies (strict <); with
+  // h = 0.1875 nearest and (in 2D, 3D) some diagonal neighbours do.
+  for (const double h : {0.125, 0.1875}) {
+    Cloud<D> c{"lattice, h = " + std::to_string(h), {}, {}};
+    const int side = D::dims == 1 ? 50 : (D::dims == 2 ? 12 : 6);
+    int total = 1;
+    for (int d = 0; d < D::dims; ++d) total *= side;
+    for (int k = 0; k < total; ++k) {
+      int rest = k;
+      Vector p;
+      for (int d = 0; d < D::dims; ++d) {
+        p[d] = (rest % side) * 0.25;
+        rest /= side;
+      }
+      c.x.push_back(p);
+      c.h.push_back(h);
+    }
+    out.push_back(c);
+  }
+  {  // far from the origin and in a thin sheet (degenerate extent in all but one axis)
+    Cloud<D> c{"offset, thin", {}, {}};
+    for (int i = 0; i < n; ++i) {
+      Vector p = Vector::Constant(1e4);
+      p[0] += unit(rng);
+      c.x.push_back(p);
+      c.h.push_back(log_uniform(0.5 / n, 1.0));
+    }
+    out.push_back(c);
+  }
+  {  // tiny sets
+    Cloud<D> one{"one particle", {uniform_point(0.0, 1.0)}, {0.1}};
+    out.push_back(one);
+    Cloud<D> two{"two particles", {uniform_point(0.0, 1.0), uniform_point(0.0, 1.0)}, {2.0, 1e-3}};
+    out.push_back(two);
+  }
+  return out;
+}
+
+template <class D>
+void compare_with_brute_force(std::uint32_t seed) {
+  const double support = 2.0;
+  for (const Cloud<D>& c : clouds<D>(seed)) {
+    CAPTURE(c.name);
+    CAPTURE(D::dims);
+    hvsph::CellList<D> cells;
+    hvsph::BruteForceSearch<D> brute;
+    cells.build(c.x, c.h, support);
+    brute.build(c.x, c.h, support);
+    const std::size_t n = c.x.size();
+
+    // cell_order() is a permutation of 0..n-1
+    const auto order_span = cells.cell_order();
+    REQUIRE(order_span.size() == n);
+    std::vector<std::uint32_t> order(order_span.begin(), order_span.end());
+    std::sort(order.begin(), order.end());
+    bool permutation = true;
+    for (std::size_t k = 0; k < n; ++k) permutation = permutation && order[k] == k;
+    CHECK(permutation);
+
+    std::size_t pairs = 0, mismatches = 0, bad_contract = 0;
+    std::vector<std::vector<std::uint32_t>> lists(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      lists[i] = sorted_neighbours(cells, i);
+      const std::vector<std::uint32_t> reference = sorted_neighbours(brute, i);
+      if (lists[i] != reference) ++mismatches;
+      pairs += lists[i].size();
+      // contract: no self, no duplicates
+      if (std::find(lists[i].begin(), lists[i].end(), i) != lists[i].end()) ++bad_contract;
+      if (std::adjacent_find(lists[i].begin(), lists[i].end()) != lists[i].end()) ++bad_contract;
+    }
+    CHECK(mismatches == 0);
+    CHECK(bad_contract == 0);
+    CHECK(cells.pair_count() == pairs);
+
+    // symmetric, and exactly the pairs within reach (checked independently of both searches)
+    std::size_t asymmetric = 0, wrong = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        if (i == j) continue;
+        const double reach = support * std::max(c.h[i], c.h[j]);
+        const bool expected = (c.x[j] - c.x[i]).norm() < reach;
+        const bool listed = std::binary_search(lists[i].begin(), lists[i].end(), j);
+        const bool reverse = std::binary_search(lists[j].begin(), lists[j].end(), i);
+        if (listed != reverse) ++asymmetric;
+        // ‖·‖ vs the search's squared norm: ignore pairs within 1e-12 of the reach
+        if (std::abs((c.x[j] - c.x[i]).norm() - reach) > 1e-12 * reach && listed != expected) {
+          ++wrong;
+        }
+      }
+    }
+    CHECK(asymmetric == 0);
+    CHECK(wrong == 0);
+    // not vacuous: every set but these has pairs
+    if (c.name != "one particle" && c.name != "lattice, h = 0.125000") CHECK(pairs > 0);
+    if (c.name == "lattice, h = 0.125000") CHECK(pairs == 0);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("CellList<Line> finds the same neighbours as brute force") {
+  for (const std::uint32_t seed : {1u, 20240607u}) compare_with_brute_force<hvsph::Line>(seed);
+}
+
+TEST_CASE("CellList in 2D finds the same neighbours as brute force") {
+  compare_with_brute_force<Plane>(7u);
+}
+
+TEST_CASE("CellList in 3D finds the same neighbours as brute force") {
+  compare_with_brute_force<Space>(11u);
+}
+
+TEST_CASE("CellList: pairs exactly at the reach are excluded, just inside included") {
+  using V = hvsph::Line::Vector;
+  hvsph::CellList<hvsph::Line> cells;
+  const std::vector<V> x{V(0.0), V(0.25), V(0.5 - 1e-12)};
+  const std::vector<double> h{0.125, 0.125, 0.125};
+  cells.build(x, h, 2.0);  // reach 0.25
+  CHECK(cells.neighbours(0).size() == 0);
+  REQUIRE(cells.neighbours(1).size() == 1);
+  CHECK(cells.neighbours(1)[0] == 2);
+  REQUIRE(cells.neighbours(2).size() == 1);
+  CHECK(cells.neighbours(2)[0] == 1);
+}
+
+TEST_CASE("CellList: rebuilding with new positions replaces the lists") {
+  using V = hvsph::Line::Vector;
+  hvsph::CellList<hvsph::Line> cells;
+  cells.build({V(0.0), V(0.1)}, {0.1, 0.1}, 2.0);
+  CHECK(cells.pair_count() == 2);
+  cells.build({V(0.0), V(5.0), V(5.05)}, {0.1, 0.1, 0.1}, 2.0);
+  CHECK(cells.neighbours(0).size() == 0);
+  CHECK(cells.pair_count() == 2);
+  cells.build({}, {}, 2.0);
+  CHECK(cells.pair_count() == 0);
+  CHECK(cells.cell_order().size() == 0);
+}
+
+TEST_CASE("CellList: zero or non-finite smoothing lengths are rejected") {
+  using V = hvsph::Line::Vector;
+  hvsph::CellList<hvsph::Line> cells;
+  CHECK_THROWS_AS(cells.build({V(0.0), V(1.0)}, {0.0, 0.0}, 2.0), std::invalid_argument);
+  CHECK_THROWS_AS(cells.build({V(0.0)}, {std::numeric_limits<double>::infinity()}, 2.0),
+                  std::invalid_argument);
+}

@@ -1,0 +1,411 @@
+// Tests for the pair interactions (interaction/standard.hpp, interaction/riemann_contact.hpp):
+// pairwise conservation of momentum and total energy for every scheme, the acoustic contact
+// solution (seed eqs. 7-8), van Leer's limiter, the Monaghan viscosity and the artificial
+// conductivity.
+#include <doctest/doctest.h>
+
+#include <hvsph/dimension/line.hpp>
+#include <hvsph/interaction/pair.hpp>
+#include <hvsph/interaction/riemann_contact.hpp>
+#include <hvsph/interaction/standard.hpp>
+#include <hvsph/kernel/cubic_bspline.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+using hvsph::ArtificialConductivity;
+using hvsph::CubicBSpline;
+using hvsph::Line;
+using hvsph::MonaghanViscosity;
+using hvsph::NoHeatFlux;
+using hvsph::NoViscosity;
+using hvsph::PairGeometry;
+using hvsph::PairRate;
+using hvsph::Riemann;
+using hvsph::Riemann2;
+using hvsph::Standard;
+
+using StandardAVC = Standard<MonaghanViscosity, ArtificialConductivity>;
+using StandardBare = Standard<NoViscosity, NoHeatFlux>;
+using StandardAV = Standard<MonaghanViscosity, NoHeatFlux>;
+
+static_assert(hvsph::PairInteraction<StandardAVC, Line>);
+static_assert(hvsph::PairInteraction<StandardBare, Line>);
+static_assert(hvsph::PairInteraction<StandardAV, Line>);
+static_assert(hvsph::PairInteraction<Riemann, Line>);
+static_assert(hvsph::PairInteraction<Riemann2, Line>);
+
+namespace {
+
+using V = Line::Vector;
+
+//! The geometry the solver builds for (a, b): axis from a to b, symmetrised kernel slope.
+PairGeometry<Line> geometry(const V& xa, double ha, const V& xb, double hb) {
+  PairGeometry<Line> g;
+  const V dx = xb - xa;
+  g.r = dx.norm();
+  g.e_ij = dx / g.r;
+  g.h_ij = 0.5 * (ha + hb);
+  g.dwdr = 0.5 * (CubicBSpline::gradient<1>(g.r / ha, ha) + CubicBSpline::gradient<1>(g.r / hb, hb));
+  return g;
+}
+
+template <class I>
+using StateOf = typename I::template State<Line>;
+
+struct Particle {
+  double x, v, m, rho, e, p, c, h;
+  double grad_p = 0.0, grad_v = 0.0;
+};
+
+template <class I>
+StateOf<I> state_of(const Particle& q) {
+  StateOf<I> s;
+  s.x = V(q.x);
+  s.v = V(q.v);
+  s.mass = q.m;
+  s.rho = q.rho;
+  s.e = q.e;
+  s.p = q.p;
+  s.c = q.c;
+  if constexpr (I::needs_gradients) {
+    s.grad_p = V(q.grad_p);
+    s.grad_v(0, 0) = q.grad_v;
+  }
+  return s;
+}
+
+//! Pairs with unequal everything; approaching and receding, either ordering on the line,
+//! both inside 1 h and between 1 h and 2 h.
+std::vector<std::pair<Particle, Particle>> sample_pairs() {
+  //                 x     v     m     rho   e     p     c     h     ∇p     ∇v
+  const Particle a{0.00, 0.40, 0.70, 1.30, 2.10, 1.90, 1.40, 0.11, -3.0, 2.5};
+  const Particle b{0.08, -0.25, 0.35, 0.60, 0.90, 0.35, 0.95, 0.16, 1.7, -0.8};
+  std::vector<std::pair<Particle, Particle>> pairs;
+  pairs.push_back({a, b});  // approaching: U_a > U_b along a→b
+  Particle b_receding = b;
+  b_receding.v = 0.9;  // U_b > U_a: receding
+  pairs.push_back({a, b_receding});
+  Particle b_left = b;
+  b_left.x = -0.19;  // b to the left of a, between 1 and 2 smoothing lengths
+  pairs.push_back({a, b_left});        // a moves right, away from b: receding
+  b_left.v = 1.1;                      // b catches up with a: approaching
+  pairs.push_back({a, b_left});
+  Particle c = a;                      // same pressure, different e (a contact discontinuity)
+  c.x = 0.05;
+  c.e = 0.4;
+  c.rho = 3.0;
+  c.v = -0.6;
+  c.grad_p = 11.0;                     // steep, of opposite sign to the centred difference
+  pairs.push_back({a, c});
+  return pairs;
+}
+
+template <class I>
+struct PairRates {
+  PairRate<Line> ij, ji;
+};
+
+template <class I>
+PairRates<I> rates_of(const I& interaction, const Particle& a, const Particle& b) {
+  const StateOf<I> sa = state_of<I>(a), sb = state_of<I>(b);
+  const PairGeometry<Line> gab = geometry(sa.x, a.h, sb.x, b.h);
+  const PairGeometry<Line> gba = geometry(sb.x, b.h, sa.x, a.h);
+  return {interaction.rate(sa, sb, gab), interaction.rate(sb, sa, gba)};
+}
+
+}  // namespace
+
+TEST_CASE_TEMPLATE("pair conserves momentum and total energy to round-off", I, StandardAVC,
+                   StandardBare, StandardAV, Riemann, Riemann2) {
+  const I interaction{};
+  int k = 0;
+  for (const auto& [a, b] : sample_pairs()) {
+    CAPTURE(k++);
+    const PairRates<I> r = rates_of(interaction, a, b);
+    // geometry of (j, i) is that of (i, j) with the axis reversed
+    const PairGeometry<Line> gab = geometry(V(a.x), a.h, V(b.x), b.h);
+    const PairGeometry<Line> gba = geometry(V(b.x), b.h, V(a.x), a.h);
+    CHECK(gba.e_ij[0] == -gab.e_ij[0]);
+    CHECK(gba.r == gab.r);
+    CHECK(gba.dwdr == gab.dwdr);
+    CHECK(gba.h_ij == gab.h_ij);
+    REQUIRE(gab.dwdr < 0.0);
+
+    const double pa = a.m * r.ij.dv[0], pb = b.m * r.ji.dv[0];
+    // each momentum term is a product of ~6 factors: round-off ≲ 1e-15 of it; 1e-13 bar
+    CHECK(std::abs(pa + pb) <= 1e-13 * (std::abs(pa) + std::abs(pb)));
+    CHECK(std::abs(pa) > 0.0);  // the test is not vacuous
+
+    const double ka = a.m * a.v * r.ij.dv[0], kb = b.m * b.v * r.ji.dv[0];
+    const double ia = a.m * r.ij.de, ib = b.m * r.ji.de;
+    const double scale = std::abs(ka) + std::abs(kb) + std::abs(ia) + std::abs(ib);
+    CHECK(scale > 0.0);
+    CHECK(std::abs(ka + kb + ia + ib) <= 1e-13 * scale);
+  }
+}
+
+TEST_CASE_TEMPLATE("Standard density rate: sign of the closing speed, pair-symmetric (seed eq. 4)",
+                   I, StandardAVC, StandardBare, StandardAV) {
+  // Compression raises ρ: for an approaching pair dρ/dt > 0 on both sides, receding < 0;
+  // and ρ_j dρ_i / (ρ_i m_j) = ρ_i dρ_j / (ρ_j m_i) (both equal the pair's divergence term).
+  const I interaction{};
+  const auto pairs = sample_pairs();
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto& [a, b] = pairs[k];
+    CAPTURE(k);
+    const PairRates<I> r = rates_of(interaction, a, b);
+    const double sign_axis = b.x > a.x ? 1.0 : -1.0;
+    const bool approaching = (a.v - b.v) * sign_axis > 0.0;
+    CHECK((approaching ? r.ij.drho > 0.0 : r.ij.drho < 0.0));
+    CHECK((approaching ? r.ji.drho > 0.0 : r.ji.drho < 0.0));
+    const double da = r.ij.drho * b.rho / (a.rho * b.m);
+    const double db = r.ji.drho * a.rho / (b.rho * a.m);
+    CHECK(std::abs(da - db) <= 1e-13 * std::abs(da));
+  }
+}
+
+TEST_CASE_TEMPLATE("Riemann density rate reduces to seed eq. (4) for equal p and Z", I, Riemann,
+                   Riemann2) {
+  // With p_i = p_j and Z_i = Z_j, U_i - U* = (U_i - U_j)/2, so seed eq. (11),
+  // -2 ρ_i (m_j/ρ_j)(U_i - U*) W', equals the standard continuity term of eq. (4).
+  // (Riemann2 with zero gradients: no reconstruction.)
+  for (auto [a, b] : sample_pairs()) {
+    b.p = a.p;
+    b.c = a.rho * a.c / b.rho;  // equal impedance
+    a.grad_p = a.grad_v = b.grad_p = b.grad_v = 0.0;
+    const PairRates<I> r = rates_of(I{}, a, b);
+    const PairRates<StandardBare> standard = rates_of(StandardBare{}, a, b);
+    CHECK(std::abs(r.ij.drho - standard.ij.drho) <= 1e-14 * std::abs(standard.ij.drho));
+    CHECK(std::abs(r.ji.drho - standard.ji.drho) <= 1e-14 * std::abs(standard.ji.drho));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Acoustic contact solution (seed eqs. 7-8)
+// ---------------------------------------------------------------------------------------------
+
+TEST_CASE("acoustic_contact: equal states give the state itself") {
+  for (const double u : {-1.3, 0.0, 0.7}) {
+    for (const double p : {0.0, 0.4, 250.0}) {
+      for (const double z : {1e-3, 1.0, 1.4e4}) {
+        const hvsph::ContactSolution s = hvsph::acoustic_contact(u, p, z, u, p, z);
+        CHECK(std::abs(s.u_star - u) <= 1e-15 * (1.0 + std::abs(u)));
+        CHECK(std::abs(s.p_star - p) <= 1e-15 * (1.0 + std::abs(p)));
+      }
+    }
+  }
+}
+
+TEST_CASE("acoustic_contact: equal impedances give averages minus the jump terms") {
+  const double z = 2.3;
+  const double ul = 0.8, ur = -0.3, pl = 1.7, pr = 0.4;
+  const hvsph::ContactSolution s = hvsph::acoustic_contact(ul, pl, z, ur, pr, z);
+  // U* = ½(U_l + U_r) - (p_r - p_l)/(2Z), p* = ½(p_l + p_r) - Z (U_r - U_l)/2
+  CHECK(std::abs(s.u_star - (0.5 * (ul + ur) - (pr - pl) / (2.0 * z))) <= 1e-15);
+  CHECK(std::abs(s.p_star - (0.5 * (pl + pr) - 0.5 * z * (ur - ul))) <= 1e-15 * 4.0);
+}
+
+TEST_CASE("acoustic_contact: satisfies both acoustic jump relations") {
+  // Across the left wave p* - p_l = -Z_l (U* - U_l), across the right p* - p_r = Z_r (U* - U_r).
+  const double ul = 0.3, pl = 2.0, zl = 1.7, ur = -0.9, pr = 0.2, zr = 0.45;
+  const hvsph::ContactSolution s = hvsph::acoustic_contact(ul, pl, zl, ur, pr, zr);
+  CHECK(std::abs((s.p_star - pl) + zl * (s.u_star - ul)) <= 1e-14 * 4.0);
+  CHECK(std::abs((s.p_star - pr) - zr * (s.u_star - ur)) <= 1e-14 * 4.0);
+}
+
+TEST_CASE("acoustic_contact: swapping the sides and reversing the axis gives (-U*, p*)") {
+  const double ul = 0.3, pl = 2.0, zl = 1.7, ur = -0.9, pr = 0.2, zr = 0.45;
+  const hvsph::ContactSolution s = hvsph::acoustic_contact(ul, pl, zl, ur, pr, zr);
+  const hvsph::ContactSolution t = hvsph::acoustic_contact(-ur, pr, zr, -ul, pl, zl);
+  CHECK(std::abs(t.u_star + s.u_star) <= 1e-15 * 4.0);
+  CHECK(std::abs(t.p_star - s.p_star) <= 1e-15 * 4.0);
+}
+
+TEST_CASE_TEMPLATE("RiemannContact::contact is symmetric under i <-> j", I, Riemann, Riemann2) {
+  const I interaction{};
+  for (const auto& [a, b] : sample_pairs()) {
+    const StateOf<I> sa = state_of<I>(a), sb = state_of<I>(b);
+    const hvsph::ContactSolution s =
+        interaction.template contact<Line>(sa, sb, geometry(sa.x, a.h, sb.x, b.h));
+    const hvsph::ContactSolution t =
+        interaction.template contact<Line>(sb, sa, geometry(sb.x, b.h, sa.x, a.h));
+    CHECK(std::abs(t.u_star + s.u_star) <= 1e-14 * (std::abs(s.u_star) + 1.0));
+    CHECK(std::abs(t.p_star - s.p_star) <= 1e-14 * std::abs(s.p_star));
+  }
+}
+
+TEST_CASE("Riemann2 with zero gradients equals first-order Riemann") {
+  for (const auto& [a0, b0] : sample_pairs()) {
+    Particle a = a0, b = b0;
+    a.grad_p = a.grad_v = b.grad_p = b.grad_v = 0.0;
+    const PairRates<Riemann> r1 = rates_of(Riemann{}, a, b);
+    const PairRates<Riemann2> r2 = rates_of(Riemann2{}, a, b);
+    CHECK(r1.ij.dv[0] == r2.ij.dv[0]);
+    CHECK(r1.ij.de == r2.ij.de);
+    CHECK(r1.ij.drho == r2.ij.drho);
+  }
+}
+
+TEST_CASE("Riemann2: a linear field with exact gradients reconstructs one midpoint state") {
+  // p and U linear along the axis with slope matching the pair difference: both sides
+  // extrapolate to the same midpoint value, so with equal impedances the contact is exactly
+  // that value (no dissipation), unlike first order.
+  Particle a{0.0, 0.5, 1.0, 1.0, 1.0, 2.0, 1.0, 0.1};
+  Particle b{0.08, 0.1, 1.0, 1.0, 1.0, 1.2, 1.0, 0.1};
+  a.grad_p = b.grad_p = (b.p - a.p) / (b.x - a.x);
+  a.grad_v = b.grad_v = (b.v - a.v) / (b.x - a.x);
+  const Riemann2 second{};
+  const StateOf<Riemann2> sa = state_of<Riemann2>(a), sb = state_of<Riemann2>(b);
+  const hvsph::ContactSolution s =
+      second.contact<Line>(sa, sb, geometry(sa.x, a.h, sb.x, b.h));
+  CHECK(std::abs(s.p_star - 0.5 * (a.p + b.p)) <= 1e-14);
+  CHECK(std::abs(s.u_star - 0.5 * (a.v + b.v)) <= 1e-14);
+  // first order adds Z(U_l - U_r)/2 = 0.2 to p* for this approaching pair
+  const Riemann first{};
+  const StateOf<Riemann> fa = state_of<Riemann>(a), fb = state_of<Riemann>(b);
+  const hvsph::ContactSolution f = first.contact<Line>(fa, fb, geometry(fa.x, a.h, fb.x, b.h));
+  CHECK(std::abs(f.p_star - (0.5 * (a.p + b.p) + 0.5 * (a.v - b.v))) <= 1e-14);
+}
+
+// ---------------------------------------------------------------------------------------------
+// van Leer limiter
+// ---------------------------------------------------------------------------------------------
+
+TEST_CASE("van_leer_limit: zero at extrema, bounded by 2 min, symmetric, odd") {
+  const std::vector<double> values{-7.0, -1.0, -0.3, -1e-9, 0.0, 1e-9, 0.25, 1.0, 3.0, 1e6};
+  for (const double a : values) {
+    for (const double b : values) {
+      CAPTURE(a);
+      CAPTURE(b);
+      const double l = hvsph::van_leer_limit(a, b);
+      if (a * b <= 0.0) {
+        CHECK(l == 0.0);
+        continue;
+      }
+      CHECK(l * a > 0.0);  // same sign as both
+      CHECK(std::abs(l) <= 2.0 * std::min(std::abs(a), std::abs(b)) * (1.0 + 1e-15));
+      CHECK(std::abs(l) <= std::max(std::abs(a), std::abs(b)) * (1.0 + 1e-15));
+      CHECK(l == hvsph::van_leer_limit(b, a));
+      CHECK(hvsph::van_leer_limit(-a, -b) == -l);
+    }
+    if (a != 0.0) CHECK(std::abs(hvsph::van_leer_limit(a, a) - a) <= 1e-15 * std::abs(a));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Monaghan viscosity and artificial conductivity
+// ---------------------------------------------------------------------------------------------
+
+TEST_CASE("MonaghanViscosity: zero for receding pairs, positive for approaching, symmetric") {
+  const MonaghanViscosity visc{};
+  CHECK(visc.alpha == 1.0);
+  CHECK(visc.beta == 2.0);
+  const auto pairs = sample_pairs();
+  int approaching_seen = 0, receding_seen = 0;
+  for (const auto& [a, b] : pairs) {
+    const auto sa = state_of<StandardAV>(a), sb = state_of<StandardAV>(b);
+    const PairGeometry<Line> gab = geometry(sa.x, a.h, sb.x, b.h);
+    const PairGeometry<Line> gba = geometry(sb.x, b.h, sa.x, a.h);
+    const double closing = (sa.v - sb.v).dot(gab.e_ij);
+    const double pi_ab = visc.pi<Line>(sa, sb, gab), pi_ba = visc.pi<Line>(sb, sa, gba);
+    if (closing > 0.0) {
+      CHECK(pi_ab > 0.0);
+      ++approaching_seen;
+    } else {
+      CHECK(pi_ab == 0.0);
+      ++receding_seen;
+    }
+    CHECK(std::abs(pi_ab - pi_ba) <= 1e-15 * std::abs(pi_ab));
+  }
+  CHECK(approaching_seen > 0);
+  CHECK(receding_seen > 0);
+  // equal velocities: no viscosity
+  Particle a = pairs[0].first, b = pairs[0].second;
+  b.v = a.v;
+  CHECK(visc.pi<Line>(state_of<StandardAV>(a), state_of<StandardAV>(b),
+                      geometry(V(a.x), a.h, V(b.x), b.h)) == 0.0);
+  // grows with the approach speed
+  b.v = a.v - 0.1;
+  const double slow = visc.pi<Line>(state_of<StandardAV>(a), state_of<StandardAV>(b),
+                                    geometry(V(a.x), a.h, V(b.x), b.h));
+  b.v = a.v - 1.0;
+  const double fast = visc.pi<Line>(state_of<StandardAV>(a), state_of<StandardAV>(b),
+                                    geometry(V(a.x), a.h, V(b.x), b.h));
+  CHECK(slow > 0.0);
+  CHECK(fast > slow);
+}
+
+TEST_CASE("MonaghanViscosity: viscous pair heats (Σ m de > 0) while conserving energy") {
+  // Standard with viscosity minus standard without: the extra internal energy on an
+  // approaching pair is positive (dissipation), and is matched by lost kinetic energy.
+  const auto pairs = sample_pairs();
+  const auto& [a, b] = pairs[0];
+  const PairRates<StandardAV> with = rates_of(StandardAV{}, a, b);
+  const PairRates<StandardBare> without = rates_of(StandardBare{}, a, b);
+  const double heat = a.m * (with.ij.de - without.ij.de) + b.m * (with.ji.de - without.ji.de);
+  const double work = a.m * a.v * (with.ij.dv[0] - without.ij.dv[0]) +
+                      b.m * b.v * (with.ji.dv[0] - without.ji.dv[0]);
+  CHECK(heat > 0.0);
+  CHECK(std::abs(heat + work) <= 1e-13 * heat);
+}
+
+TEST_CASE("ArtificialConductivity: antisymmetric energy exchange from hot to cold") {
+  const ArtificialConductivity cond{};
+  for (const auto& [a0, b0] : sample_pairs()) {
+    Particle a = a0, b = b0;
+    const auto sa = state_of<StandardAVC>(a), sb = state_of<StandardAVC>(b);
+    const PairGeometry<Line> gab = geometry(sa.x, a.h, sb.x, b.h);
+    const PairGeometry<Line> gba = geometry(sb.x, b.h, sa.x, a.h);
+    const double qa = a.m * cond.energy_rate<Line>(sa, sb, gab);
+    const double qb = b.m * cond.energy_rate<Line>(sb, sa, gba);
+    CHECK(std::abs(qa + qb) <= 1e-15 * (std::abs(qa) + std::abs(qb)));
+    if (a.p != b.p && a.e != b.e) {
+      // heat leaves the particle with the larger e
+      CHECK(((a.e > b.e) ? qa < 0.0 : qa > 0.0));
+    } else {
+      CHECK(qa == 0.0);  // v_sig^u = sqrt(|Δp|/ρ̄) = 0: a pressure-equilibrium contact stays put
+    }
+  }
+  // equal e: nothing flows
+  Particle a = sample_pairs()[0].first, b = sample_pairs()[0].second;
+  b.e = a.e;
+  CHECK(cond.energy_rate<Line>(state_of<StandardAVC>(a), state_of<StandardAVC>(b),
+                               geometry(V(a.x), a.h, V(b.x), b.h)) == 0.0);
+}
+
+TEST_CASE("signal velocity: c_i + c_j, plus 3 × approach speed (Monaghan 1997)") {
+  const auto pairs = sample_pairs();
+  for (const auto& [a, b] : pairs) {
+    const auto sa = state_of<Riemann>(a), sb = state_of<Riemann>(b);
+    const PairGeometry<Line> gab = geometry(sa.x, a.h, sb.x, b.h);
+    const PairGeometry<Line> gba = geometry(sb.x, b.h, sa.x, a.h);
+    const double closing = (sa.v - sb.v).dot(gab.e_ij);
+    const double expected = a.c + b.c + 3.0 * std::max(closing, 0.0);
+    CHECK(std::abs(Riemann{}.signal_velocity<Line>(sa, sb, gab) - expected) <= 1e-15 * expected);
+    CHECK(std::abs(Riemann{}.signal_velocity<Line>(sb, sa, gba) - expected) <= 1e-15 * expected);
+  }
+}
+
+TEST_CASE("viscosity and conductivity constructors reject bad parameters") {
+  const auto message = [](auto&& make) {
+    try {
+      make();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("<no exception>");
+  };
+  CHECK(message([] { MonaghanViscosity v(-1.0, 2.0); (void)v; }).find("alpha") !=
+        std::string::npos);
+  CHECK(message([] { MonaghanViscosity v(1.0, -2.0); (void)v; }).find("beta") !=
+        std::string::npos);
+  CHECK(message([] { MonaghanViscosity v(1.0, 2.0, 0.0); (void)v; }).find("epsilon") !=
+        std::string::npos);
+  CHECK(message([] { ArtificialConductivity c(-0.1); (void)c; }).find("alpha_u") !=
+        std::string::npos);
+}

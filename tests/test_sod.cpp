@@ -1,0 +1,133 @@
+// ctest-labels: unit acceptance
+// Acceptance runs of the shock-tube scene (scene/shock_tube_run.hpp) against the exact
+// Riemann solution (Toro 2009 ch. 4): Sod's tube at 1000 particles, L1(ρ) within the
+// project's acceptance targets and total energy conserved; the seed's own tube (γ = 3,
+// 0.3 | 0.1 GPa reading, physics.md §4) at 1600 particles, star-state pressure plateau.
+#include <doctest/doctest.h>
+
+#ifdef _OPENMP
+#endif
+
+#include <hvsph/analysis/exact_riemann.hpp>
+#include <hvsph/interaction/riemann_contact.hpp>
+#include <hvsph/interaction/standard.hpp>
+#include <hvsph/scene/shock_tube.hpp>
+#include <hvsph/scene/shock_tube_run.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+using hvsph::ArtificialConductivity;
+using hvsph::MonaghanViscosity;
+using hvsph::Riemann;
+using hvsph::Riemann2;
+using hvsph::ShockTube;
+using hvsph::Standard;
+
+using StandardAVC = Standard<MonaghanViscosity, ArtificialConductivity>;
+
+namespace {
+
+template <class I>
+std::string name_of() {
+  if constexpr (std::is_same_v<I, StandardAVC>) return "standard";
+  else if constexpr (std::is_same_v<I, Riemann>) return "riemann";
+  else return "riemann2";
+}
+
+//! The project's acceptance targets for L1(ρ) on Sod at 1000 particles.
+template <class I>
+double sod_l1_rho_target() {
+  if constexpr (std::is_same_v<I, StandardAVC>) return 0.008;
+  else if constexpr (std::is_same_v<I, Riemann>) return 0.015;
+  else return 0.006;
+}
+
+//! The seed's tube in mm, µs, g/cm³, GPa (km/s): 1.5, 0, 0.3 | 1.2, 0, 0.1, γ = 3.
+ShockTube seed_tube() {
+  ShockTube t;
+  t.left = {1.5, 0.0, 0.3};
+  t.right = {1.2, 0.0, 0.1};
+  t.gamma_left = t.gamma_right = 3.0;
+  t.x0 = 0.0;
+  t.domain_lo = -6.0;
+  t.domain_hi = 6.0;
+  t.t_end = 4.0;
+  t.particles = 1600;
+  return t;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+TEST_CASE_TEMPLATE("Sod, 1000 particles: L1(rho) within target, energy conserved", I,
+                   StandardAVC, Riemann, Riemann2) {
+  const ShockTube tube{};
+  REQUIRE(tube.particles == 1000);
+  const hvsph::ShockTubeResult r =
+      hvsph::simulate_shock_tube(tube, I{}, ShockTube::recommended_settings());
+  MESSAGE(name_of<I>() << ": L1(rho) = " << r.l1_rho << " (target " << sod_l1_rho_target<I>()
+                       << "), L1(u) = " << r.l1_u << ", L1(p) = " << r.l1_p
+                       << ", energy drift = " << r.energy_drift << ", momentum drift = "
+                       << r.momentum_drift << ", " << r.steps << " steps, "
+                       << r.particles_total << " particles, " << r.wall_seconds << " s");
+  CHECK(r.l1_rho <= sod_l1_rho_target<I>());
+  CHECK(r.energy_drift <= 1e-3);
+  // sanity: the exact solution was actually sampled over the domain
+  CHECK(r.x.size() > 900);
+  CHECK(r.x.front() >= tube.domain_lo);
+  CHECK(r.x.back() <= tube.domain_hi);
+}
+
+TEST_CASE_TEMPLATE("seed tube (gamma 3, 0.3 | 0.1 GPa), 1600 particles: star-state plateau", I,
+                   StandardAVC, Riemann, Riemann2) {
+  const ShockTube tube = seed_tube();
+  const hvsph::ExactRiemann exact = tube.exact();
+  // physics.md §4: p* = 0.18592 GPa, u* = 0.11419 km/s
+  REQUIRE(std::abs(exact.p_star() - 0.18592) <= 0.5e-5);
+  REQUIRE(std::abs(exact.u_star() - 0.11419) <= 0.5e-5);
+  REQUIRE_FALSE(exact.left_is_shock());
+  REQUIRE(exact.right_is_shock());
+
+  const hvsph::ShockTubeResult r =
+      hvsph::simulate_shock_tube(tube, I{}, ShockTube::recommended_settings());
+  const hvsph::ExactRiemann::Waves w = exact.waves();
+  const double tail = tube.x0 + w.left_tail * tube.t_end;   // rarefaction tail
+  const double shock = tube.x0 + w.right_head * tube.t_end;  // shock position
+  std::vector<std::size_t> plateau;  // indices into r (sorted by x)
+  for (std::size_t k = 0; k < r.x.size(); ++k) {
+    if (r.x[k] > tail && r.x[k] < shock) plateau.push_back(k);
+  }
+  const std::size_t trim = 6;  // smoothing-length-wide edges of the plateau
+  REQUIRE(plateau.size() > 2 * trim + 20);
+  std::vector<double> deviation;
+  double worst = 0.0, worst_x = 0.0;
+  for (std::size_t k = trim; k + trim < plateau.size(); ++k) {
+    const std::size_t i = plateau[k];
+    const double d = std::abs(r.p[i] - exact.p_star()) / exact.p_star();
+    deviation.push_back(d);
+    if (d > worst) {
+      worst = d;
+      worst_x = r.x[i];
+    }
+  }
+  const double typical = median(deviation);
+  MESSAGE(name_of<I>() << ": star plateau " << tail << " < x < " << shock << " (contact at "
+                       << tube.x0 + w.contact * tube.t_end << "), " << deviation.size()
+                       << " particles: max |p-p*|/p* = " << worst << " at x = " << worst_x
+                       << ", median = " << typical << "; L1(rho) = " << r.l1_rho
+                       << ", energy drift = " << r.energy_drift << ", " << r.wall_seconds
+                       << " s");
+  CHECK(typical <= 0.01);
+  if constexpr (std::is_same_v<I, Riemann2>) CHECK(worst <= 0.01);
+  CHECK(r.energy_drift <= 1e-3);
+}
