@@ -64,5 +64,8 @@ if(HVSPH_BUILD_TESTS AND TARGET shock_tube)
       -DOUTPUT=${hvsph_cli_dir}/shock_tube_cli_existing.csv -P ${hvsph_cli_check})
   list(APPEND hvsph_cli_tests shock_tube_cli_existing_output)
 
-  set_tests_properties(${hvsph_cli_tests} PROPERTIES LABELS cli TIMEOUT 120)
+  # Passive OpenMP waits, as in the unit tests: ctest runs these side by side, and threads
+  # spinning at the solver's many short parallel loops would slow each other down badly.
+  set_tests_properties(${hvsph_cli_tests} PROPERTIES LABELS cli TIMEOUT 120
+    ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endif()

@@ -1,11 +1,10 @@
 // 1D shock tube: runs one Riemann problem of two ideal gases with a chosen pair interaction and
 // compares it with the exact solution.
-//
 //   shock_tube --case sod --interaction riemann2 --output sod.csv
 //   shock_tube --case seed --particles 1600 --json
-//
-// A case sets every physical option; options given explicitly override it. Exit status: 0 on
-// success, 2 on a bad option (nothing is run or written), 1 when the run itself fails.
+// A case (hvsph::shock_tube_cases()) sets every physical option; options given explicitly
+// override it. Exit status: 0 on success, 2 on a bad option (nothing is run or written), 1 when
+// the run itself fails.
 #include <CLI/CLI.hpp>
 
 #include <array>
@@ -20,7 +19,6 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 #include "hvsph/interaction/riemann_contact.hpp"
@@ -31,58 +29,12 @@
 
 namespace {
 
-// ---------------------------------------------------------------------------
-// Cases
-// ---------------------------------------------------------------------------
-
-struct Case {
-  std::string_view name;
-  std::string_view description;
-  hvsph::GasState left, right;
-  double gamma_left, gamma_right;
-  double x0, domain_lo, domain_hi, t_end;
-  int particles;
-};
-
-// LeBlanc: specific internal energies 0.1 | 1e-7 given, p = (γ - 1) ρ e.
-constexpr double leblanc_gamma = 5.0 / 3.0;
-
-// Seed cases in mm, µs, g/cm³, GPa, km/s, MJ/kg; Toro's cases dimensionless.
-constexpr std::array<Case, 6> cases{{
-    {"seed", "seed tube 3 | 1 GPa, gamma 3, on +-12 mm so that every wave stays inside",
-     {1.5, 0.0, 3.0}, {1.2, 0.0, 1.0}, 3.0, 3.0, 0.0, -12.0, 12.0, 4.0, 3200},
-    {"seed-kbar", "seed tube read as 3e9 | 1e9 dyn/cm^2 = 0.3 | 0.1 GPa, on +-6 mm",
-     {1.5, 0.0, 0.3}, {1.2, 0.0, 0.1}, 3.0, 3.0, 0.0, -6.0, 6.0, 4.0, 1600},
-    {"sod", "Sod (Toro test 1)", {1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4, 1.4, 0.5, 0.0, 1.0,
-     0.2, 1000},
-    {"123", "123 problem, two strong rarefactions (Toro test 2)", {1.0, -2.0, 0.4},
-     {1.0, 2.0, 0.4}, 1.4, 1.4, 0.5, 0.0, 1.0, 0.15, 1000},
-    {"blast-left", "left half of the blast wave (Toro test 3)", {1.0, 0.0, 1000.0},
-     {1.0, 0.0, 0.01}, 1.4, 1.4, 0.5, 0.0, 1.0, 0.012, 1000},
-    {"leblanc", "LeBlanc tube, e 0.1 | 1e-7, gamma 5/3", {1.0, 0.0, (leblanc_gamma - 1.0) * 1.0 * 0.1},
-     {1e-3, 0.0, (leblanc_gamma - 1.0) * 1e-3 * 1e-7}, leblanc_gamma, leblanc_gamma, 3.0, 0.0, 9.0,
-     6.0, 1000},
-}};
-
-std::string known_cases() {
-  std::string out;
-  for (const Case& c : cases) {
-    if (!out.empty()) out += ", ";
-    out += c.name;
-  }
-  return out;
-}
-
-// ---------------------------------------------------------------------------
-// Interactions: the run-time name picks a compile-time type here, at the edge.
-// ---------------------------------------------------------------------------
-
+// The run-time interaction name picks a compile-time type here, at the edge.
 using Runner = hvsph::ShockTubeResult (*)(const hvsph::ShockTube&, const hvsph::SolverSettings&);
 
 template <class Interaction>
-hvsph::ShockTubeResult run_with(const hvsph::ShockTube& tube,
-                                const hvsph::SolverSettings& settings) {
-  return hvsph::simulate_shock_tube<Interaction>(tube, Interaction{}, settings);
+hvsph::ShockTubeResult run_with(const hvsph::ShockTube& tube, const hvsph::SolverSettings& s) {
+  return hvsph::simulate_shock_tube<Interaction>(tube, Interaction{}, s);
 }
 
 struct InteractionEntry {
@@ -90,25 +42,21 @@ struct InteractionEntry {
   Runner run;
 };
 
-constexpr std::array<InteractionEntry, 3> interactions{{
+constexpr std::array<InteractionEntry, 4> interactions{{
     {"standard",
      &run_with<hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>>},
     {"riemann", &run_with<hvsph::Riemann>},
     {"riemann2", &run_with<hvsph::Riemann2>},
+    {"riemann-kc", &run_with<hvsph::RiemannKinematic>},
 }};
 
 std::string known_interactions() {
   std::string out;
   for (const InteractionEntry& entry : interactions) {
-    if (!out.empty()) out += ", ";
-    out += entry.name;
+    out += (out.empty() ? "" : ", ") + std::string(entry.name);
   }
   return out;
 }
-
-// ---------------------------------------------------------------------------
-// Helpers
-// ---------------------------------------------------------------------------
 
 //! A bad option: exit status 2, nothing run or written.
 struct UsageError : std::runtime_error {
@@ -124,56 +72,59 @@ std::string number(double v) {
 
 std::string join(const std::vector<double>& values) {
   std::string out;
-  for (const double v : values) {
-    if (!out.empty()) out += ",";
-    out += number(v);
-  }
+  for (const double v : values) out += (out.empty() ? "" : ",") + number(v);
   return out;
 }
 
 //! JSON value of a double: non-finite values have no JSON number, so they become null.
 std::string json_number(double v) { return std::isfinite(v) ? number(v) : "null"; }
 
-void require_finite(const std::string& option, std::string_view what, double v) {
-  if (!std::isfinite(v)) {
-    throw UsageError(option + ": " + std::string(what) + " must be finite, got " + number(v));
+//! A comma-separated option must give exactly `count` values.
+void require_count(const std::string& option, const std::vector<double>& v, std::size_t count,
+                   const std::string& form) {
+  if (v.size() != count) {
+    throw UsageError(option + ": expected " + std::to_string(count) + " comma-separated values " +
+                     form + ", got " + std::to_string(v.size()) + " (" + join(v) + ")");
   }
 }
 
-void require_positive(const std::string& option, std::string_view what, double v) {
-  require_finite(option, what, v);
-  if (!(v > 0.0)) {
-    throw UsageError(option + ": " + std::string(what) + " must be > 0, got " + number(v));
-  }
-}
-
-//! A --left/--right value: exactly RHO,U,P with ρ > 0, U finite, p > 0.
-hvsph::GasState gas_state(const std::string& option, const std::vector<double>& values) {
-  if (values.size() != 3) {
-    throw UsageError(option + ": expected 3 comma-separated values RHO,U,P, got " +
-                     std::to_string(values.size()) + " (" + join(values) + ")");
-  }
-  const hvsph::GasState s{values[0], values[1], values[2]};
-  require_positive(option, "density", s.rho);
-  require_finite(option, "velocity", s.u);
-  require_positive(option, "pressure", s.p);
-  return s;
-}
-
-void require_gamma(const std::string& option, double gamma) {
-  require_finite(option, "gamma", gamma);
-  if (!(gamma > 1.0)) throw UsageError(option + ": must be > 1, got " + number(gamma));
-}
-
-struct Options {
-  const Case* preset = nullptr;
-  const InteractionEntry* interaction = nullptr;
-  hvsph::ShockTube tube;
-  hvsph::SolverSettings settings;
-  std::string output;
-  bool overwrite = false;
-  bool json = false;
+//! The option that sets each parameter ShockTube/SolverSettings::validate() may name, and what
+//! the option calls it.
+struct Parameter {
+  std::string_view name, option, label;
 };
+
+constexpr std::array<Parameter, 14> parameters{{
+    {"left.rho", "--left", "density"},   {"left.u", "--left", "velocity"},
+    {"left.p", "--left", "pressure"},    {"right.rho", "--right", "density"},
+    {"right.u", "--right", "velocity"},  {"right.p", "--right", "pressure"},
+    {"gamma_left", "--gamma-left", ""},  {"gamma_right", "--gamma-right", ""},
+    {"domain", "--domain", ""},          {"x0", "--x0", ""},
+    {"t_end", "--t-end", ""},            {"particles", "--particles", ""},
+    {"eta", "--eta", ""},                {"courant", "--cfl", ""},
+}};
+
+//! Rewrites a library message "Where: left.rho must be > 0, got -1" in terms of the options,
+//! "--left: density must be > 0, got -1", saying when the value came from --case.
+std::string option_message(const std::string& what, const CLI::App& app,
+                           const std::string& case_name) {
+  const std::size_t colon = what.find(": ");
+  const std::size_t space = colon == std::string::npos ? colon : what.find(' ', colon + 2);
+  if (space == std::string::npos) return what;
+  const std::string_view name = std::string_view(what).substr(colon + 2, space - colon - 2);
+  for (const Parameter& p : parameters) {
+    if (p.name != name) continue;
+    std::string option(p.option);
+    if (option.starts_with("--gamma-") && app.count(option) == 0 && app.count("--gamma") > 0) {
+      option = "--gamma";
+    }
+    std::string message = option + ":" + (p.label.empty() ? "" : " " + std::string(p.label)) +
+                          what.substr(space);
+    if (app.count(option) == 0) message += " (from --case " + case_name + ")";
+    return message;
+  }
+  return what;
+}
 
 //! Refuses an --output that cannot be written or would replace a file without --overwrite.
 void check_output(const std::string& output, bool overwrite) {
@@ -182,14 +133,10 @@ void check_output(const std::string& output, bool overwrite) {
   const fs::path path(output);
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
-  if (fs::exists(status)) {
-    if (fs::is_directory(status)) {
-      throw UsageError("--output: '" + output + "' is a directory");
-    }
-    if (!overwrite) {
-      throw UsageError("--output: file '" + output +
-                       "' already exists (pass --overwrite to replace it)");
-    }
+  if (fs::is_directory(status)) throw UsageError("--output: '" + output + "' is a directory");
+  if (fs::exists(status) && !overwrite) {
+    throw UsageError("--output: file '" + output +
+                     "' already exists (pass --overwrite to replace it)");
   }
   const fs::path parent = path.parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec)) {
@@ -199,63 +146,19 @@ void check_output(const std::string& output, bool overwrite) {
 }
 
 void write_csv(const std::string& output, bool overwrite, const hvsph::ShockTubeResult& r) {
-  // Checked again now that the run is over, in case the file appeared meanwhile.
-  check_output(output, overwrite);
+  check_output(output, overwrite);  // again, in case the file appeared during the run
   std::ofstream out(output, std::ios::trunc);
   if (!out) throw std::runtime_error("--output: cannot open '" + output + "' for writing");
   out << "x,rho,u,p,e,rho_exact,u_exact,p_exact\n";
   for (std::size_t i = 0; i < r.x.size(); ++i) {
-    out << number(r.x[i]) << ',' << number(r.rho[i]) << ',' << number(r.u[i]) << ','
-        << number(r.p[i]) << ',' << number(r.e[i]) << ',' << number(r.rho_exact[i]) << ','
-        << number(r.u_exact[i]) << ',' << number(r.p_exact[i]) << '\n';
+    for (const double v : {r.x[i], r.rho[i], r.u[i], r.p[i], r.e[i], r.rho_exact[i],
+                           r.u_exact[i]}) {
+      out << number(v) << ',';
+    }
+    out << number(r.p_exact[i]) << '\n';
   }
   out.close();
   if (!out) throw std::runtime_error("--output: writing '" + output + "' failed");
-}
-
-void print_text(const Options& o, const hvsph::ExactRiemann& exact,
-                const hvsph::ShockTubeResult& r) {
-  const hvsph::ShockTube& t = o.tube;
-  std::ostringstream s;
-  s << std::setprecision(6);
-  s << "case           " << o.preset->name << "  (left " << number(t.left.rho) << ","
-    << number(t.left.u) << "," << number(t.left.p) << " | right " << number(t.right.rho) << ","
-    << number(t.right.u) << "," << number(t.right.p) << ", gamma " << number(t.gamma_left)
-    << " | " << number(t.gamma_right) << ", x0 " << number(t.x0) << ", domain "
-    << number(t.domain_lo) << "," << number(t.domain_hi) << ", t_end " << number(t.t_end)
-    << ")\n";
-  s << "interaction    " << o.interaction->name << "  (eta " << number(o.settings.eta)
-    << ", cfl " << number(o.settings.courant) << ")\n";
-  s << "particles      " << r.x.size() << " in domain at t_end (" << t.particles
-    << " at t = 0), " << r.particles_total << " total\n";
-  s << std::scientific;
-  s << "L1 rho         " << r.l1_rho << "\n";
-  s << "L1 u           " << r.l1_u << "\n";
-  s << "L1 p           " << r.l1_p << "\n";
-  s << std::defaultfloat;
-  s << "wall time      " << std::fixed << std::setprecision(3) << r.wall_seconds << " s\n";
-  s << std::defaultfloat << std::setprecision(6);
-  s << "steps          " << r.steps << "\n";
-  s << "energy drift   " << std::scientific << std::setprecision(3) << r.energy_drift
-    << "  (|dE|/E of the whole tube)\n";
-  s << std::defaultfloat << std::setprecision(10);
-  s << "exact p*       " << exact.p_star() << (exact.vacuum() ? "  (vacuum)" : "") << "\n";
-  s << "exact u*       " << exact.u_star() << "\n";
-  if (!o.output.empty()) s << "output         " << o.output << "\n";
-  std::cout << s.str();
-}
-
-void print_json(const Options& o, const hvsph::ExactRiemann& exact,
-                const hvsph::ShockTubeResult& r) {
-  // Names come from the fixed case/interaction tables, so they need no escaping.
-  std::cout << "{\"case\": \"" << o.preset->name << "\", \"interaction\": \""
-            << o.interaction->name << "\", \"particles\": " << o.tube.particles
-            << ", \"l1_rho\": " << json_number(r.l1_rho) << ", \"l1_u\": " << json_number(r.l1_u)
-            << ", \"l1_p\": " << json_number(r.l1_p)
-            << ", \"wall_seconds\": " << json_number(r.wall_seconds) << ", \"steps\": " << r.steps
-            << ", \"energy_drift\": " << json_number(r.energy_drift)
-            << ", \"p_star_exact\": " << json_number(exact.p_star())
-            << ", \"u_star_exact\": " << json_number(exact.u_star()) << "}\n";
 }
 
 }  // namespace
@@ -265,157 +168,148 @@ int main(int argc, char** argv) {
       "1D shock tube of two ideal gases, compared with the exact Riemann solution.\n"
       "A --case sets every physical option; options given explicitly override it."};
 
-  std::string case_name = "sod";
-  std::string interaction_name = "riemann";
-  std::vector<double> left_values, right_values, domain_values;
+  std::string case_name = "sod", interaction_name = "riemann", output;
+  std::vector<double> left, right, domain;
   double gamma = 0.0, gamma_left = 0.0, gamma_right = 0.0, x0 = 0.0, t_end = 0.0;
   int particles = 0;
-  Options o;
-  o.settings = hvsph::ShockTube::recommended_settings();
-  double eta = o.settings.eta;
-  double cfl = hvsph::SolverSettings{}.courant;
+  bool overwrite = false, json = false;
+  hvsph::SolverSettings settings = hvsph::ShockTube::recommended_settings();
 
-  app.add_option("--case", case_name, "Preset: " + known_cases())->capture_default_str();
-  CLI::Option* left_opt = app.add_option("--left", left_values, "Left state RHO,U,P")
-                              ->delimiter(',')
-                              ->expected(1)->allow_extra_args(false)
-                              ->type_name("RHO,U,P");
-  CLI::Option* right_opt = app.add_option("--right", right_values, "Right state RHO,U,P")
-                               ->delimiter(',')
-                               ->expected(1)->allow_extra_args(false)
-                               ->type_name("RHO,U,P");
-  CLI::Option* gamma_opt =
-      app.add_option("--gamma", gamma, "Ratio of specific heats of both gases")->type_name("G");
-  CLI::Option* gamma_left_opt =
-      app.add_option("--gamma-left", gamma_left, "Gamma of the left gas (overrides --gamma)")
-          ->type_name("G");
-  CLI::Option* gamma_right_opt =
-      app.add_option("--gamma-right", gamma_right, "Gamma of the right gas (overrides --gamma)")
-          ->type_name("G");
-  CLI::Option* x0_opt =
-      app.add_option("--x0", x0, "Initial discontinuity, inside --domain")->type_name("X");
-  CLI::Option* domain_opt = app.add_option("--domain", domain_values, "Analysed region A,B")
-                                ->delimiter(',')
-                                ->expected(1)->allow_extra_args(false)
-                                ->type_name("A,B");
-  CLI::Option* t_end_opt = app.add_option("--t-end", t_end, "End time")->type_name("T");
-  CLI::Option* particles_opt =
-      app.add_option("--particles", particles, "Equal-mass particles inside --domain at t = 0")
-          ->type_name("N");
+  std::string known_cases;
+  for (const hvsph::ShockTubeCase& c : hvsph::shock_tube_cases()) {
+    known_cases += (known_cases.empty() ? "" : ", ") + std::string(c.name);
+  }
+  app.add_option("--case", case_name, "Preset: " + known_cases)->capture_default_str();
+  const auto list = [&](const char* name, std::vector<double>& v, const char* what,
+                        const char* form) {
+    app.add_option(name, v, what)->delimiter(',')->allow_extra_args(false)->type_name(form);
+  };
+  list("--left", left, "Left state RHO,U,P", "RHO,U,P");
+  list("--right", right, "Right state RHO,U,P", "RHO,U,P");
+  app.add_option("--gamma", gamma, "Ratio of specific heats of both gases")->type_name("G");
+  app.add_option("--gamma-left", gamma_left, "Gamma of the left gas (overrides --gamma)")
+      ->type_name("G");
+  app.add_option("--gamma-right", gamma_right, "Gamma of the right gas (overrides --gamma)")
+      ->type_name("G");
+  app.add_option("--x0", x0, "Initial discontinuity, inside --domain")->type_name("X");
+  list("--domain", domain, "Analysed region A,B", "A,B");
+  app.add_option("--t-end", t_end, "End time")->type_name("T");
+  app.add_option("--particles", particles, "Equal-mass particles inside --domain at t = 0")
+      ->type_name("N");
   app.add_option("--interaction", interaction_name,
-                 "Pair interaction: " + known_interactions() + " (riemann2 = reconstructed)")
+                 "Pair interaction: " + known_interactions() +
+                     " (riemann2 = reconstructed, riemann-kc = kinematic continuity)")
       ->capture_default_str();
-  app.add_option("--output", o.output,
+  app.add_option("--output", output,
                  "CSV of the particles in the domain: x,rho,u,p,e,rho_exact,u_exact,p_exact")
       ->type_name("FILE.csv");
-  app.add_flag("--overwrite", o.overwrite, "Allow replacing an existing --output file");
-  app.add_option("--eta", eta, "Smoothing rule h = ETA (m/rho)")
+  app.add_flag("--overwrite", overwrite, "Allow replacing an existing --output file");
+  app.add_option("--eta", settings.eta, "Smoothing rule h = ETA (m/rho)")
       ->type_name("ETA")
       ->capture_default_str();
-  app.add_option("--cfl", cfl, "Courant number")->type_name("C")->capture_default_str();
-  app.add_flag("--json", o.json, "Print the results as one JSON object");
+  app.add_option("--cfl", settings.courant, "Courant number")
+      ->type_name("C")
+      ->capture_default_str();
+  app.add_flag("--json", json, "Print the results as one JSON object");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);  // prints help (code 0) or the error to stderr
-    return code == 0 ? 0 : 2;
+    return app.exit(e) == 0 ? 0 : 2;  // prints help (code 0) or the error to stderr
   }
+  const auto given = [&](const char* option) { return app.count(option) > 0; };
 
+  // Every option is checked before any work starts.
+  const InteractionEntry* interaction = nullptr;
+  hvsph::ShockTube tube;
   try {
-    // ---- every option is validated before any work starts ----
-    for (const Case& c : cases) {
-      if (c.name == case_name) o.preset = &c;
-    }
-    if (o.preset == nullptr) {
-      throw UsageError("--case: unknown case '" + case_name + "' (known: " + known_cases() + ")");
+    try {
+      tube = hvsph::shock_tube_case(case_name).tube;
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--case: ") + e.what());
     }
     for (const InteractionEntry& entry : interactions) {
-      if (entry.name == interaction_name) o.interaction = &entry;
+      if (entry.name == interaction_name) interaction = &entry;
     }
-    if (o.interaction == nullptr) {
+    if (interaction == nullptr) {
       throw UsageError("--interaction: unknown interaction '" + interaction_name +
                        "' (known: " + known_interactions() + ")");
     }
-
-    const Case& c = *o.preset;
-    hvsph::ShockTube& t = o.tube;
-    t.left = *left_opt ? gas_state("--left", left_values) : c.left;
-    t.right = *right_opt ? gas_state("--right", right_values) : c.right;
-    t.gamma_left = c.gamma_left;
-    t.gamma_right = c.gamma_right;
-    if (*gamma_opt) {
-      require_gamma("--gamma", gamma);
-      t.gamma_left = t.gamma_right = gamma;
+    if (given("--left")) {
+      require_count("--left", left, 3, "RHO,U,P");
+      tube.left = {left[0], left[1], left[2]};
     }
-    if (*gamma_left_opt) {
-      require_gamma("--gamma-left", gamma_left);
-      t.gamma_left = gamma_left;
+    if (given("--right")) {
+      require_count("--right", right, 3, "RHO,U,P");
+      tube.right = {right[0], right[1], right[2]};
     }
-    if (*gamma_right_opt) {
-      require_gamma("--gamma-right", gamma_right);
-      t.gamma_right = gamma_right;
-    }
-    t.domain_lo = c.domain_lo;
-    t.domain_hi = c.domain_hi;
-    if (*domain_opt) {
-      if (domain_values.size() != 2) {
-        throw UsageError("--domain: expected 2 comma-separated values A,B, got " +
-                         std::to_string(domain_values.size()) + " (" + join(domain_values) + ")");
+    if (given("--gamma")) tube.gamma_left = tube.gamma_right = gamma;
+    if (given("--gamma-left")) tube.gamma_left = gamma_left;
+    if (given("--gamma-right")) tube.gamma_right = gamma_right;
+    if (given("--domain")) {
+      require_count("--domain", domain, 2, "A,B");
+      if (!(domain[0] < domain[1])) {
+        throw UsageError("--domain: must be A < B, got " + join(domain));
       }
-      require_finite("--domain", "A", domain_values[0]);
-      require_finite("--domain", "B", domain_values[1]);
-      if (!(domain_values[0] < domain_values[1])) {
-        throw UsageError("--domain: must be A < B, got " + join(domain_values));
-      }
-      t.domain_lo = domain_values[0];
-      t.domain_hi = domain_values[1];
+      tube.domain_lo = domain[0];
+      tube.domain_hi = domain[1];
     }
-    t.x0 = *x0_opt ? x0 : c.x0;
-    if (!(t.x0 > t.domain_lo && t.x0 < t.domain_hi)) {
-      const std::string from = *x0_opt ? "" : " (from --case " + std::string(c.name) + ")";
-      throw UsageError("--x0: must lie inside the domain (" + number(t.domain_lo) + ", " +
-                       number(t.domain_hi) + "), got " + number(t.x0) + from);
-    }
-    t.t_end = c.t_end;
-    if (*t_end_opt) {
-      require_positive("--t-end", "end time", t_end);
-      t.t_end = t_end;
-    }
-    t.particles = c.particles;
-    if (*particles_opt) {
-      if (particles < 20) {
-        throw UsageError("--particles: must be >= 20, got " + std::to_string(particles));
-      }
-      t.particles = particles;
-    }
-    require_positive("--eta", "eta", eta);
-    require_positive("--cfl", "Courant number", cfl);
-    o.settings.eta = eta;
-    o.settings.courant = cfl;
-    if (app.count("--output") > 0) check_output(o.output, o.overwrite);
-
-    // The library's own checks, as a net under the ones above.
+    if (given("--x0")) tube.x0 = x0;
+    if (given("--t-end")) tube.t_end = t_end;
+    if (given("--particles")) tube.particles = particles;
     try {
-      t.validate();
-      o.settings.validate();
+      tube.validate();
+      settings.validate();
     } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
+      throw UsageError(option_message(e.what(), app, case_name));
     }
+    if (given("--output")) check_output(output, overwrite);
   } catch (const UsageError& e) {
     std::cerr << "shock_tube: " << e.what() << "\n";
     return 2;
   }
 
   try {
-    const hvsph::ExactRiemann exact = o.tube.exact();
-    const hvsph::ShockTubeResult result = o.interaction->run(o.tube, o.settings);
-    if (!o.output.empty()) write_csv(o.output, o.overwrite, result);
-    if (o.json) {
-      print_json(o, exact, result);
+    const hvsph::ExactRiemann exact = tube.exact();
+    const hvsph::ShockTubeResult r = interaction->run(tube, settings);
+    if (!output.empty()) write_csv(output, overwrite, r);
+    std::ostringstream s;
+    if (json) {
+      // Names come from the fixed case/interaction tables, so they need no escaping.
+      s << "{\"case\": \"" << case_name << "\", \"interaction\": \"" << interaction->name
+        << "\", \"particles\": " << tube.particles << ", \"l1_rho\": " << json_number(r.l1_rho)
+        << ", \"l1_u\": " << json_number(r.l1_u) << ", \"l1_p\": " << json_number(r.l1_p)
+        << ", \"wall_seconds\": " << json_number(r.wall_seconds) << ", \"steps\": " << r.steps
+        << ", \"energy_drift\": " << json_number(r.energy_drift)
+        << ", \"p_star_exact\": " << json_number(exact.p_star())
+        << ", \"u_star_exact\": " << json_number(exact.u_star()) << "}\n";
     } else {
-      print_text(o, exact, result);
+      const hvsph::ShockTube& t = tube;
+      s << "case           " << case_name << "  (left " << number(t.left.rho) << ","
+        << number(t.left.u) << "," << number(t.left.p) << " | right " << number(t.right.rho)
+        << "," << number(t.right.u) << "," << number(t.right.p) << ", gamma "
+        << number(t.gamma_left) << " | " << number(t.gamma_right) << ", x0 " << number(t.x0)
+        << ", domain " << number(t.domain_lo) << "," << number(t.domain_hi) << ", t_end "
+        << number(t.t_end) << ")\n"
+        << "interaction    " << interaction->name << "  (eta " << number(settings.eta)
+        << ", cfl " << number(settings.courant) << ")\n"
+        << "particles      " << r.x.size() << " in domain at t_end (" << t.particles
+        << " at t = 0), " << r.particles_total << " total\n"
+        << std::scientific << std::setprecision(6)
+        << "L1 rho         " << r.l1_rho << "\n"
+        << "L1 u           " << r.l1_u << "\n"
+        << "L1 p           " << r.l1_p << "\n"
+        << std::fixed << std::setprecision(3)
+        << "wall time      " << r.wall_seconds << " s\n"
+        << "steps          " << r.steps << "\n"
+        << std::scientific
+        << "energy drift   " << r.energy_drift << "  (|dE|/E of the whole tube)\n"
+        << std::defaultfloat << std::setprecision(10)
+        << "exact p*       " << exact.p_star() << (exact.vacuum() ? "  (vacuum)" : "") << "\n"
+        << "exact u*       " << exact.u_star() << "\n";
+      if (!output.empty()) s << "output         " << output << "\n";
     }
+    std::cout << s.str();
   } catch (const UsageError& e) {
     std::cerr << "shock_tube: " << e.what() << "\n";
     return 2;

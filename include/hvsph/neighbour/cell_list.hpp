@@ -57,9 +57,13 @@ void fill_neighbour_lists(NeighbourLists& lists, const std::vector<Vector>& x,
 }
 }  // namespace detail
 
-//! Cell-list neighbour search (Hockney & Eastwood 1988, §8-4): cubic cells of the largest
-//! interaction radius, particles counting-sorted by cell; `cell_order()` is that sort, which the
-//! solver applies to the particle arrays so that neighbours are also neighbours in memory.
+//! Cell-list neighbour search (Hockney & Eastwood 1988, §8-4) for smoothing lengths that may
+//! differ by orders of magnitude (a shock tube of density ratio 1000, expanding debris).
+//! Cells have the size support·median(h), and particles are counting-sorted by cell;
+//! `cell_order()` is that sort, which the solver applies to the particle arrays so that
+//! neighbours are also neighbours in memory. Each particle i scans the cells within support·h_i
+//! for the j with h_j ≤ h_i; the pairs where j has the larger h are the transpose of those lists.
+//! So a particle of large h costs a wide scan, but it never widens the scan of the others.
 template <Dimension D>
 class CellList {
  public:
@@ -73,10 +77,12 @@ class CellList {
       lists_ = NeighbourLists{};
       return;
     }
+    std::vector<double> sorted_h(h);
+    std::nth_element(sorted_h.begin(), sorted_h.begin() + n / 2, sorted_h.end());
+    cell_size_ = support * sorted_h[n / 2];
     const double h_max = *std::max_element(h.begin(), h.end());
-    cell_size_ = support * h_max;
-    if (!(cell_size_ > 0.0) || !std::isfinite(cell_size_)) {
-      throw std::invalid_argument("CellList::build: support * max(h) must be finite and > 0");
+    if (!(cell_size_ > 0.0) || !std::isfinite(support * h_max)) {
+      throw std::invalid_argument("CellList::build: support * h must be finite and > 0");
     }
     lower_ = x[0];
     Vector upper = x[0];
@@ -98,11 +104,17 @@ class CellList {
     std::vector<std::uint64_t> fill(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
 
-    detail::fill_neighbour_lists(lists_, x, h, support, [&](std::size_t i, auto&& f) {
-      visit_adjacent(cell_coordinates(x[i]), [&](std::uint64_t cell) {
-        for (std::uint64_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) f(order_[k]);
-      });
-    });
+    // Gather lists: neighbours j of no larger h than i, within support·h_i.
+    detail::fill_neighbour_lists(
+        narrow_, x, h, support, [&](std::size_t i, auto&& f) {
+          const auto radius = static_cast<std::int64_t>(std::ceil(support * h[i] / cell_size_));
+          visit_cells(cell_coordinates(x[i]), radius, [&](std::uint64_t cell) {
+            for (std::uint64_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+              if (h[order_[k]] <= h[i]) f(order_[k]);
+            }
+          });
+        });
+    merge_with_transpose(h);
   }
 
   //! Neighbours of particle i (valid after build).
@@ -114,6 +126,33 @@ class CellList {
 
  private:
   using Coordinates = std::array<std::int64_t, D::dims>;
+
+  //! lists_(i) = narrow_(i) followed by every j with h_j > h_i that has i in narrow_(j), in
+  //! increasing j: a serial transpose, so the lists do not depend on the thread count.
+  void merge_with_transpose(const std::vector<double>& h) {
+    const std::size_t n = h.size();
+    std::vector<std::uint64_t> extra(n + 1, 0);
+    for (std::size_t j = 0; j < n; ++j) {
+      for (const std::uint32_t i : narrow_.of(j)) extra[i + 1] += h[j] > h[i];
+    }
+    lists_.offsets.assign(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      lists_.offsets[i + 1] = lists_.offsets[i] + (narrow_.offsets[i + 1] - narrow_.offsets[i]) +
+                              extra[i + 1];
+    }
+    lists_.indices.resize(lists_.offsets[n]);
+    std::vector<std::uint64_t> cursor(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto own = narrow_.of(i);
+      std::copy(own.begin(), own.end(), lists_.indices.begin() + lists_.offsets[i]);
+      cursor[i] = lists_.offsets[i] + own.size();
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      for (const std::uint32_t i : narrow_.of(j)) {
+        if (h[j] > h[i]) lists_.indices[cursor[i]++] = static_cast<std::uint32_t>(j);
+      }
+    }
+  }
 
   Coordinates cell_coordinates(const Vector& p) const {
     Coordinates c{};
@@ -132,21 +171,22 @@ class CellList {
     return index;
   }
 
-  //! Calls f(cell) for the 3^dims cells around c that exist.
+  //! Calls f(cell) for every existing cell within `radius` cells of c (a box of side 2r + 1).
   template <class F>
-  void visit_adjacent(const Coordinates& c, F&& f) const {
-    Coordinates offset{};
-    offset.fill(-1);
+  void visit_cells(const Coordinates& c, std::int64_t radius, F&& f) const {
+    Coordinates lo{}, hi{}, q{};
+    for (int d = 0; d < D::dims; ++d) {
+      lo[d] = std::max<std::int64_t>(c[d] - radius, 0);
+      hi[d] = std::min<std::int64_t>(c[d] + radius, extent_[d] - 1);
+    }
+    q = lo;
     while (true) {
-      Coordinates q{};
-      bool inside = true;
-      for (int d = 0; d < D::dims; ++d) {
-        q[d] = c[d] + offset[d];
-        inside = inside && q[d] >= 0 && q[d] < extent_[d];
-      }
-      if (inside) f(linear_cell(q));
+      f(linear_cell(q));
       int d = 0;
-      while (d < D::dims && ++offset[d] > 1) offset[d++] = -1;
+      while (d < D::dims && ++q[d] > hi[d]) {
+        q[d] = lo[d];
+        ++d;
+      }
       if (d == D::dims) break;
     }
   }
@@ -157,6 +197,7 @@ class CellList {
   std::vector<std::uint64_t> cell_of_;
   std::vector<std::uint64_t> cell_start_;
   std::vector<std::uint32_t> order_;
+  NeighbourLists narrow_;
   NeighbourLists lists_;
 };
 

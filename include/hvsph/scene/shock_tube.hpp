@@ -63,17 +63,17 @@ struct ShockTube {
 
   //! Length of tube added beyond each end of the domain so that nothing from the free ends
   //! reaches [A, B] by t_end: the fastest signal on that side, |u| + c of the initial and the
-  //! star state, over t_end, plus `margin` (a few smoothing lengths).
-  std::pair<double, double> extensions(double margin) const {
+  //! star state, over t_end, plus `margin_left` / `margin_right` (a few smoothing lengths).
+  std::pair<double, double> extensions(double margin_left, double margin_right) const {
     const ExactRiemann solution = exact();
     const auto reach = [&](const GasState& s, double gamma, double rho_star) {
       const double c = std::sqrt(gamma * s.p / s.rho);
       const double c_star =
           rho_star > 0.0 ? std::sqrt(gamma * solution.p_star() / rho_star) : 0.0;
-      return std::max(std::abs(s.u) + c, std::abs(solution.u_star()) + c_star) * t_end + margin;
+      return std::max(std::abs(s.u) + c, std::abs(solution.u_star()) + c_star) * t_end;
     };
-    return {reach(left, gamma_left, solution.rho_star_left()),
-            reach(right, gamma_right, solution.rho_star_right())};
+    return {reach(left, gamma_left, solution.rho_star_left()) + margin_left,
+            reach(right, gamma_right, solution.rho_star_right()) + margin_right};
   }
 
   //! Solver settings the tube cases were tuned with: h = 1.45 (m/ρ) (docs/accuracy-cost.md).
@@ -94,7 +94,7 @@ struct ShockTube {
     const double m = particle_mass();
     const double dx_l = m / left.rho, dx_r = m / right.rho;
     const double ramp = pressure_ramp * std::max(dx_l, dx_r);
-    const auto [ext_l, ext_r] = extensions(6.0 * smoothing_eta * std::max(dx_l, dx_r));
+    const auto [ext_l, ext_r] = extensions(6.0 * smoothing_eta * dx_l, 6.0 * smoothing_eta * dx_r);
     Particles<Line> p;
     const auto add_side = [&](const GasState& s, double gamma, double dx, double end, double sign,
                               std::uint16_t material) {
