@@ -1,18 +1,17 @@
-# Plot of docs/accuracy-cost.dat: gnuplot docs/accuracy-cost.gp (from the repository root)
-set terminal pngcairo size 1100,480 font ",10"
+# Plot of docs/accuracy-cost.dat (written by examples/accuracy_cost); from the repository root:
+#   gnuplot docs/accuracy-cost.gp
+set terminal pngcairo size 1200,500 font ",10"
 set output "docs/accuracy-cost.png"
 set multiplot layout 1,2
 set logscale xy
-set xlabel "wall time per run (s)"
+set format y "10^{%L}"
+set xlabel "wall time per run (s, one thread)"
 set ylabel "L1(rho)"
 set grid
 set key bottom left
-set title "Sod, t = 0.2 (N = 100 ... 6400)"
-plot "docs/accuracy-cost.dat" index 0 using 4:6 with linespoints title "standard", \
-     "" index 1 using 4:6 with linespoints title "riemann", \
-     "" index 2 using 4:6 with linespoints title "riemann2"
-set title "seed tube 0.3 | 0.1 GPa, t = 4 us"
-plot "docs/accuracy-cost.dat" index 3 using 4:6 with linespoints title "standard", \
-     "" index 4 using 4:6 with linespoints title "riemann", \
-     "" index 5 using 4:6 with linespoints title "riemann2"
+names = "standard riemann riemann-kc riemann2 riemann2-kc"
+set title "Sod, t = 0.2, N = 100 ... 6400"
+plot for [k=0:4] "docs/accuracy-cost.dat" index k using 4:6 with linespoints lw 2 pt 7 title word(names, k+1)
+set title "seed tube 0.3 | 0.1 GPa, t = 4 us, N = 100 ... 6400"
+plot for [k=5:9] "docs/accuracy-cost.dat" index k using 4:6 with linespoints lw 2 pt 7 title word(names, k-4)
 unset multiplot

@@ -43,16 +43,20 @@ Row run(const std::string& case_name, const std::string& scheme, int n) {
 Row run_scheme(const std::string& case_name, const std::string& scheme, int n) {
   if (scheme == "standard") return run<hvsph::Standard<>>(case_name, scheme, n);
   if (scheme == "riemann") return run<hvsph::Riemann>(case_name, scheme, n);
+  if (scheme == "riemann-kc") return run<hvsph::RiemannKinematic>(case_name, scheme, n);
+  if (scheme == "riemann2-kc") return run<hvsph::Riemann2Kinematic>(case_name, scheme, n);
   return run<hvsph::Riemann2>(case_name, scheme, n);
 }
 
-// Least-squares slope of log L1 against log N over 400 ≤ N ≤ 3200 (the acceptance range).
-double order(const std::vector<Row>& rows) {
+// Least-squares slope of log L1 against log N over 400 ≤ N ≤ 3200 (the acceptance range), of
+// the total L1(ρ) or of one part of it.
+double order(const std::vector<Row>& rows,
+             double hvsph::ShockTubeResult::*part = &hvsph::ShockTubeResult::l1_rho) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int k = 0;
   for (const Row& row : rows) {
     if (row.n < 400 || row.n > 3200) continue;
-    const double x = std::log(row.n), y = std::log(row.r.l1_rho);
+    const double x = std::log(row.n), y = std::log(row.r.*part);
     sx += x, sy += y, sxx += x * x, sxy += x * y, ++k;
   }
   return k < 2 ? NAN : -(k * sxy - sx * sy) / (k * sxx - sx * sx);
@@ -69,6 +73,110 @@ double time_for_error(const std::vector<Row>& rows, double target) {
     }
   }
   return NAN;
+}
+
+// Mean density over the middle half of the shocked plateau (between the exact contact and the
+// right shock) from the continuity equation, and the density the particle spacing implies there.
+struct Plateau {
+  double from_continuity, from_spacing, exact;
+};
+Plateau right_plateau(const Row& row) {
+  const hvsph::ShockTube tube = [&] {
+    hvsph::ShockTube t = hvsph::shock_tube_case(row.tube).tube;
+    t.particles = row.n;
+    return t;
+  }();
+  const hvsph::ExactRiemann exact = tube.exact();
+  const double contact = tube.x0 + exact.waves().contact * tube.t_end;
+  const double shock = tube.x0 + exact.waves().right_head * tube.t_end;
+  const double lo = contact + 0.25 * (shock - contact), hi = contact + 0.75 * (shock - contact);
+  double sum = 0.0, first = 0.0, last = 0.0;
+  int count = 0;
+  for (std::size_t k = 0; k < row.r.x.size(); ++k) {
+    if (row.r.x[k] < lo || row.r.x[k] > hi) continue;
+    if (count == 0) first = row.r.x[k];
+    last = row.r.x[k];
+    sum += row.r.rho[k];
+    ++count;
+  }
+  return {sum / count, tube.particle_mass() * (count - 1) / (last - first),
+          exact.rho_star_right()};
+}
+
+// "Below the coarsest error level, X is the cheapest at k of n levels (by a-b× over the next)".
+std::string summarise(const std::vector<std::pair<std::string, double>>& levels) {
+  std::map<std::string, std::vector<double>> wins;
+  for (const auto& [scheme, factor] : levels) wins[scheme].push_back(factor);
+  std::string out = "In short, below the coarsest level (where all schemes cost the same):";
+  char line[200];
+  for (const auto& [scheme, factors] : wins) {
+    std::snprintf(line, sizeof line, " %s is the cheapest at %zu of %zu levels (by %.1f-%.1f×);",
+                  scheme.c_str(), factors.size(), levels.size(),
+                  *std::min_element(factors.begin(), factors.end()),
+                  *std::max_element(factors.begin(), factors.end()));
+    out += line;
+  }
+  out.back() = '.';
+  return out + "\n\n";
+}
+
+using RowTable = std::map<std::string, std::map<std::string, std::vector<Row>>>;
+
+const Row& row_at(const std::vector<Row>& rows, int n) {
+  for (const Row& row : rows) {
+    if (row.n == n) return row;
+  }
+  return rows.back();
+}
+
+// The paragraphs on the shocked plateau's offset, with the figures of this run.
+std::string explain_plateaus(const RowTable& rows) {
+  using R = hvsph::ShockTubeResult;
+  std::string out;
+  char line[1600];
+  if (rows.count("sod")) {
+    const auto& sod = rows.at("sod");
+    const Plateau p = right_plateau(row_at(sod.at("riemann"), 1600));
+    std::snprintf(
+        line, sizeof line,
+        "- **`riemann` on Sod: the right wave converges slowest** (order %.2f of its part, "
+        "%.3f in all). The seed's continuity equation (11) uses U*, which carries the term "
+        "−(p_j − p_i)/(Z_i + Z_j): a diffusion of density that does not move particles. Behind "
+        "the strong start-up of Sod it leaves the continuity density below the density the "
+        "particle spacing implies (N = 1600, middle of the shocked plateau: %.4f against "
+        "%.4f; exact %.4f), and the whole plateau keeps that offset. `riemann-kc` (continuity "
+        "by the seed's own eq. 4, momentum and energy unchanged) removes most of it: order "
+        "%.2f on that wave and %.2f in all.\n",
+        order(sod.at("riemann"), &R::l1_rho_right_wave), order(sod.at("riemann")),
+        p.from_continuity, p.from_spacing, p.exact,
+        order(sod.at("riemann-kc"), &R::l1_rho_right_wave), order(sod.at("riemann-kc")));
+    out += line;
+  }
+  if (rows.count("seed-kbar")) {
+    const auto& seed = rows.at("seed-kbar");
+    const Plateau p = right_plateau(row_at(seed.at("riemann2"), 1600));
+    std::snprintf(
+        line, sizeof line,
+        "- **`riemann2` on the seed tube: order %.2f of L1(ρ), %.2f of the right wave's part.** "
+        "The reconstructed scheme also uses continuity by U*, and the shocked plateau sits off "
+        "the exact density (N = 1600: %.5f against %.5f, from the spacing %.5f), a constant "
+        "offset that resolution does not remove. With kinematic continuity (`riemann2-kc`, "
+        "plateau %.5f) this tube converges at order %.2f, but Sod then converges at %.2f "
+        "instead of %.2f (its right wave, order %.2f, stalls instead), so `riemann2` keeps the "
+        "seed's continuity. Neither form is consistent with the particle spacing across a "
+        "shock; summation density would be (a later issue).\n",
+        order(seed.at("riemann2")), order(seed.at("riemann2"), &R::l1_rho_right_wave),
+        p.from_continuity, p.exact, p.from_spacing,
+        right_plateau(row_at(seed.at("riemann2-kc"), 1600)).from_continuity,
+        order(seed.at("riemann2-kc")),
+        rows.count("sod") ? order(rows.at("sod").at("riemann2-kc")) : NAN,
+        rows.count("sod") ? order(rows.at("sod").at("riemann2")) : NAN,
+        rows.count("sod")
+            ? order(rows.at("sod").at("riemann2-kc"), &R::l1_rho_right_wave)
+            : NAN);
+    out += line;
+  }
+  return out;
 }
 
 }  // namespace
@@ -107,8 +215,11 @@ int main(int argc, char** argv) {
     std::cerr << "--output-dir: cannot create " << out_dir << ": " << made.message() << "\n";
     return 2;
   }
-  const std::vector<std::string> schemes{"standard", "riemann", "riemann2"};
-  std::map<std::string, std::map<std::string, std::vector<Row>>> rows;
+  const std::vector<std::string> schemes{"standard", "riemann", "riemann-kc", "riemann2",
+                                          "riemann2-kc"};
+  std::string cheapest;  // one line per (case, error level) with two or more schemes reaching it
+  std::vector<std::pair<std::string, double>> cheapest_levels;  // below the coarsest level
+  RowTable rows;
   for (const std::string& c : cases) {
     for (const std::string& s : schemes) {
       for (int n = 100; n <= max_particles; n *= 2) {
@@ -149,20 +260,35 @@ int main(int argc, char** argv) {
       << "![L1(rho) against wall time](accuracy-cost.png)\n\n";
   for (const std::string& c : cases) {
     doc << "## " << c << ": " << hvsph::shock_tube_case(c).description << "\n\n"
-        << "| scheme | N | wall s | steps | L1 ρ | L1 u | L1 p | energy drift |\n"
-        << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+        << "L1 ρ is split into the parts that lie at the left wave, the contact and the right "
+           "wave (boundaries halfway between the exact contact and the inner edge of each "
+           "wave).\n\n"
+        << "| scheme | N | wall s | steps | L1 ρ | left wave | contact | right wave | L1 u | "
+           "L1 p | energy drift |\n"
+        << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     char line[256];
     for (const std::string& s : schemes) {
       for (const Row& row : rows[c][s]) {
-        std::snprintf(line, sizeof line, "| %s | %d | %.3f | %zu | %.3e | %.3e | %.3e | %.1e |\n",
+        std::snprintf(line, sizeof line,
+                      "| %s | %d | %.3f | %zu | %.3e | %.2e | %.2e | %.2e | %.3e | %.3e | %.1e |\n",
                       s.c_str(), row.n, row.r.wall_seconds, row.r.steps, row.r.l1_rho,
+                      row.r.l1_rho_left_wave, row.r.l1_rho_contact, row.r.l1_rho_right_wave,
                       row.r.l1_u, row.r.l1_p, row.r.energy_drift);
         doc << line;
       }
     }
-    doc << "\nMeasured convergence order of L1(ρ), least squares over 400 ≤ N ≤ 3200:";
+    doc << "\nMeasured convergence order of L1(ρ) (least squares over 400 ≤ N ≤ 3200), "
+           "against the goal N^-0.5 (riemann2: N^-0.7), and of each part:\n\n"
+        << "| scheme | order | goal | left wave | contact | right wave |\n"
+        << "|---|---:|---|---:|---:|---:|\n";
+    using R = hvsph::ShockTubeResult;
     for (const std::string& s : schemes) {
-      std::snprintf(line, sizeof line, " %s %.2f;", s.c_str(), order(rows[c][s]));
+      const double goal = s.starts_with("riemann2") ? 0.7 : 0.5;
+      const double total = order(rows[c][s]);
+      std::snprintf(line, sizeof line, "| %s | %.3f | %s | %.2f | %.2f | %.2f |\n", s.c_str(),
+                    total, total >= goal ? "met" : "missed", order(rows[c][s], &R::l1_rho_left_wave),
+                    order(rows[c][s], &R::l1_rho_contact),
+                    order(rows[c][s], &R::l1_rho_right_wave));
       doc << line;
     }
     doc << "\n\nWall time to reach a given L1(ρ) (log-log interpolation; — where the scheme "
@@ -188,6 +314,16 @@ int main(int argc, char** argv) {
         }
       }
       std::sort(times.begin(), times.end());
+      if (times.size() >= 2 && target < worst) {
+        cheapest_levels.push_back({times[0].second, times[1].first / times[0].first});
+      }
+      if (times.size() >= 2) {
+        std::snprintf(line, sizeof line,
+                      "- %s, L1(ρ) = %.1e: **%s** is cheapest, %.1f× faster than %s.\n",
+                      c.c_str(), target, times[0].second.c_str(),
+                      times[1].first / times[0].first, times[1].second.c_str());
+        cheapest += line;
+      }
       if (times.empty()) {
         doc << " — | — |\n";
       } else if (times.size() == 1) {
@@ -200,6 +336,21 @@ int main(int argc, char** argv) {
     }
     doc << '\n';
   }
+  doc << "## The answer in words\n\n"
+         "For a given error, the cheapest scheme (from the tables above; wall time on one "
+         "thread):\n\n"
+      << cheapest
+      << "\n" << summarise(cheapest_levels)
+      << "One step of `riemann2` costs about 1.5× a step of the others (the gradient pass), "
+         "so where it is cheapest it wins on accuracy alone.\n\n"
+         "## Where the error sits, and why a scheme falls short\n\n"
+         "- **The contact holds the largest part of L1(ρ) for every scheme.** In a Lagrangian "
+         "scheme the contact does not diffuse; its error is the start-up error of the initial "
+         "jump (the particles that were within a few h of x0 at t = 0 keep a wrong entropy), "
+         "which shrinks with h, so the contact part converges at order 0.5-0.9.\n"
+      << explain_plateaus(rows);
+  doc << "- **The rarefaction** (left wave) converges at order 0.7-1 for every scheme; the "
+         "first-order schemes round its tail over about 60 particles.\n";
   std::cerr << "wrote " << md.string() << " and " << dat.string() << "\n";
   return 0;
 }

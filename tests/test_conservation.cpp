@@ -4,8 +4,6 @@
 // lands on its end time; and bad input is rejected with messages that name the field.
 #include <doctest/doctest.h>
 
-#ifdef _OPENMP
-#endif
 
 #include <hvsph/analysis/conservation.hpp>
 #include <hvsph/dimension/line.hpp>

@@ -77,8 +77,7 @@ TEST_CASE_TEMPLATE("Sod, 1000 particles: L1(rho) within target, energy conserved
       hvsph::simulate_shock_tube(tube, I{}, ShockTube::recommended_settings());
   MESSAGE(name_of<I>() << ": L1(rho) = " << r.l1_rho << " (target " << sod_l1_rho_target<I>()
                        << "), L1(u) = " << r.l1_u << ", L1(p) = " << r.l1_p
-                       << ", energy drift = " << r.energy_drift << ", momentum drift = "
-                       << r.momentum_drift << ", " << r.steps << " steps, "
+                       << ", energy drift = " << r.energy_drift << ", " << r.steps << " steps, "
                        << r.particles_total << " particles, " << r.wall_seconds << " s");
   CHECK(r.l1_rho <= sod_l1_rho_target<I>());
   CHECK(r.energy_drift <= 1e-3);

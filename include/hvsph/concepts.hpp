@@ -7,7 +7,9 @@
 namespace hvsph {
 
 //! A geometry: `D::dims` (int), `D::Vector` (Eigen fixed-size column), `D::has_geometric_sources`,
-//! `D::kernel_mass(m, x)` (mass in the kernel sums) and `D::volume(m, rho, x)`.
+//! `D::kernel_mass(m, x)` (mass in the kernel sums) and `D::volume(m, rho, x)`. A geometry with
+//! sources also has `D::add_geometric_sources(state, rate)`, which the solver calls once per
+//! particle after its pair sums (the hoop terms of RZ).
 template <class D>
 concept Dimension = requires(double m, const typename D::Vector& x) {
   typename D::Vector;

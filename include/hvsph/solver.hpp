@@ -167,8 +167,8 @@ class Solver {
     }
     time_ += dt;
     ++steps_;
-    check_state();
     last_step_ = info;
+    check_state();
     return info;
   }
 
@@ -271,6 +271,8 @@ class Solver {
         sum.de += r.de;
         v_sig = std::max(v_sig, interaction_.signal_velocity(a, b, g));
       }
+      // Hoop terms of axisymmetric geometry (physics reference §3); compiled out elsewhere.
+      if constexpr (D::has_geometric_sources) D::add_geometric_sources(a, sum);
       rates_.drho[i] = sum.drho;
       rates_.dv[i] = sum.dv;
       rates_.de[i] = sum.de;
@@ -366,7 +368,7 @@ class Solver {
     what << "Solver: step " << steps_ << " at t = " << time_ << ": particle id "
          << particles_.id[bad] << " at x = (" << particles_.x[bad].transpose()
          << ") has rho = " << particles_.rho[bad] << ", e = " << particles_.e[bad] << ", v = ("
-         << particles_.v[bad].transpose() << "); last time step " << last_step_.dt << " ("
+         << particles_.v[bad].transpose() << "); time step " << last_step_.dt << " ("
          << to_string(last_step_.limit) << " limit)";
     throw std::runtime_error(what.str());
   }

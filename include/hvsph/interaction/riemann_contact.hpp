@@ -118,5 +118,7 @@ using Riemann = RiemannContact<PiecewiseConstant>;
 using Riemann2 = RiemannContact<LinearReconstruction>;
 //! First-order Riemann-contact SPH with the kinematic continuity equation (`riemann-kc`).
 using RiemannKinematic = RiemannContact<PiecewiseConstant, KinematicContinuity>;
+//! Reconstructed Riemann-contact SPH with the kinematic continuity equation (`riemann2-kc`).
+using Riemann2Kinematic = RiemannContact<LinearReconstruction, KinematicContinuity>;
 
 }  // namespace hvsph

@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <chrono>
 #include <vector>
 
@@ -16,11 +17,16 @@ struct ShockTubeResult {
   std::vector<double> x, rho, u, p, e;
   std::vector<double> rho_exact, u_exact, p_exact;
   double l1_rho = 0.0, l1_u = 0.0, l1_p = 0.0;
+  //! L1(ρ) split by where the error lies: [A, m1) holds the left wave, [m1, m2) the contact,
+  //! [m2, B] the right wave, with m1, m2 the midpoints between the exact contact and the inner
+  //! edges of the left and right waves (so l1_rho = sum of the three).
+  double l1_rho_left_wave = 0.0, l1_rho_contact = 0.0, l1_rho_right_wave = 0.0;
   double wall_seconds = 0.0;
   std::size_t steps = 0;
   std::size_t particles_total = 0;
-  double energy_drift = 0.0;    //!< |E(t_end) - E(0)| / E(0), total energy of the whole tube
-  double momentum_drift = 0.0;  //!< |P(t_end) - P(0)| / Σ m|v| + Σ m c at t = 0
+  //! |E(t_end) - E(0)| / E(0) of the whole tube. (Its momentum is not a budget: the held end
+  //! layers push with p_left - p_right, as the rest of an infinite tube would.)
+  double energy_drift = 0.0;
 };
 
 //! Runs `tube` to its end time with the given interaction and returns the comparison with the
@@ -32,11 +38,6 @@ ShockTubeResult simulate_shock_tube(const ShockTube& tube, Interaction interacti
   Solver<Line, K, Interaction, IdealGas> solver(tube.build(settings.eta), tube.materials(),
                                                 interaction, settings);
   const Budget<Line> before = solver.budget();
-  double momentum_scale = 0.0;
-  for (std::size_t i = 0; i < solver.particles().size(); ++i) {
-    momentum_scale += solver.particles().m[i] *
-                      (std::abs(solver.particles().v[i][0]) + solver.sound_speed(i));
-  }
   solver.run_until(tube.t_end);
   ShockTubeResult r;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -45,7 +46,6 @@ ShockTubeResult simulate_shock_tube(const ShockTube& tube, Interaction interacti
   r.particles_total = p.size();
   const Budget<Line> after = solver.budget();
   r.energy_drift = relative_change(before.total_energy(), after.total_energy());
-  r.momentum_drift = std::abs(after.momentum[0] - before.momentum[0]) / momentum_scale;
 
   std::vector<std::size_t> inside;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -74,8 +74,22 @@ ShockTubeResult simulate_shock_tube(const ShockTube& tube, Interaction interacti
     p_all[i] = solver.pressure(i);
   }
   const auto at = [&](double x) { return exact.sample((x - tube.x0) / tube.t_end); };
-  r.l1_rho = l1_error(x_all, rho_all, tube.domain_lo, tube.domain_hi,
-                      [&](double x) { return at(x).rho; });
+  const auto rho_exact = [&](double x) { return at(x).rho; };
+  r.l1_rho = l1_error(x_all, rho_all, tube.domain_lo, tube.domain_hi, rho_exact);
+  const ExactRiemann::Waves w = exact.waves();
+  const double contact = tube.x0 + w.contact * tube.t_end;
+  const double m1 = std::clamp(contact + 0.5 * (w.left_tail - w.contact) * tube.t_end,
+                               tube.domain_lo, tube.domain_hi);
+  const double m2 = std::clamp(contact + 0.5 * (w.right_tail - w.contact) * tube.t_end,
+                               tube.domain_lo, tube.domain_hi);
+  const auto part = [&](double a, double b) {  // share of ∫_a^b |ρ - ρ_exact| dx in l1_rho
+    return b > a ? l1_error(x_all, rho_all, a, b, rho_exact) * (b - a) /
+                       (tube.domain_hi - tube.domain_lo)
+                 : 0.0;
+  };
+  r.l1_rho_left_wave = part(tube.domain_lo, m1);
+  r.l1_rho_contact = part(m1, m2);
+  r.l1_rho_right_wave = part(m2, tube.domain_hi);
   r.l1_u = l1_error(x_all, u_all, tube.domain_lo, tube.domain_hi,
                     [&](double x) { return at(x).u; });
   r.l1_p = l1_error(x_all, p_all, tube.domain_lo, tube.domain_hi,
