@@ -6,7 +6,7 @@
 
 
 #include <hvsph/analysis/conservation.hpp>
-#include <hvsph/dimension/line.hpp>
+#include <hvsph/dimension/cartesian.hpp>
 #include <hvsph/eos/ideal_gas.hpp>
 #include <hvsph/interaction/riemann_contact.hpp>
 #include <hvsph/interaction/standard.hpp>

@@ -4,7 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <hvsph/concepts.hpp>
-#include <hvsph/dimension/line.hpp>
+#include <hvsph/dimension/cartesian.hpp>
 #include <hvsph/kernel/cubic_bspline.hpp>
 
 #include <array>

@@ -6,7 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <hvsph/concepts.hpp>
-#include <hvsph/dimension/line.hpp>
+#include <hvsph/dimension/cartesian.hpp>
 #include <hvsph/neighbour/cell_list.hpp>
 
 #include <Eigen/Core>
@@ -21,23 +21,8 @@
 
 namespace {
 
-//! Minimal 2D planar geometry for the search (the search only uses dims and Vector).
-struct Plane {
-  static constexpr int dims = 2;
-  using Vector = Eigen::Vector2d;
-  static constexpr bool has_geometric_sources = false;
-  static double kernel_mass(double m, const Vector&) { return m; }
-  static double volume(double m, double rho, const Vector&) { return m / rho; }
-};
-
-//! Minimal 3D geometry.
-struct Space {
-  static constexpr int dims = 3;
-  using Vector = Eigen::Vector3d;
-  static constexpr bool has_geometric_sources = false;
-  static double kernel_mass(double m, const Vector&) { return m; }
-  static double volume(double m, double rho, const Vector&) { return m / rho; }
-};
+using hvsph::Plane;
+using hvsph::Space;
 
 static_assert(hvsph::Dimension<Plane>);
 static_assert(hvsph::Dimension<Space>);

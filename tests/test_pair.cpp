@@ -4,7 +4,7 @@
 // conductivity.
 #include <doctest/doctest.h>
 
-#include <hvsph/dimension/line.hpp>
+#include <hvsph/dimension/cartesian.hpp>
 #include <hvsph/interaction/pair.hpp>
 #include <hvsph/interaction/riemann_contact.hpp>
 #include <hvsph/interaction/standard.hpp>

@@ -2,9 +2,7 @@
 //! Umbrella header: every public header of hvsph, nothing else.
 #include "hvsph/version.hpp"
 #include "hvsph/concepts.hpp"
-#include "hvsph/dimension/line.hpp"
-#include "hvsph/dimension/plane.hpp"
-#include "hvsph/dimension/space.hpp"
+#include "hvsph/dimension/cartesian.hpp"
 #include "hvsph/kernel/cubic_bspline.hpp"
 #include "hvsph/eos/ideal_gas.hpp"
 #include "hvsph/eos/mie_gruneisen.hpp"

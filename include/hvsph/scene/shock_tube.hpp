@@ -6,7 +6,7 @@
 
 #include "hvsph/analysis/exact_riemann.hpp"
 #include "hvsph/detail/checks.hpp"
-#include "hvsph/dimension/line.hpp"
+#include "hvsph/dimension/cartesian.hpp"
 #include "hvsph/eos/ideal_gas.hpp"
 #include "hvsph/particles.hpp"
 #include "hvsph/solver.hpp"
