@@ -116,7 +116,8 @@ TEST_CASE("IdealGas: default is gamma 1.4; negative e is floored to p = 0, c = 0
 
 TEST_CASE("IdealGas: gamma <= 1 or not finite is rejected, naming gamma and the value") {
   const std::vector<std::pair<double, std::string>> bad{{1.0, "1"}, {0.5, "0.5"}, {-2.0, "-2"}};
-  for (const auto& [gamma, text] : bad) {
+  for (const auto& [bad_gamma, text] : bad) {
+    const double gamma = bad_gamma;  // a copy: clang 14 cannot capture structured bindings
     const std::string what = what_of([&] { IdealGas g(gamma); (void)g; });
     CAPTURE(what);
     CHECK(contains(what, "IdealGas: gamma must"));
