@@ -25,27 +25,17 @@ struct Row {
 };
 
 // One run; runs shorter than a second are repeated (up to 5 times) and the fastest is kept.
-template <class Interaction>
-Row run(const std::string& case_name, const std::string& scheme, int n) {
+Row run_scheme(const std::string& case_name, const std::string& scheme, int n) {
   hvsph::ShockTube tube = hvsph::shock_tube_case(case_name).tube;
   tube.particles = n;
   const auto once = [&] {
-    return hvsph::simulate_shock_tube<Interaction>(tube, Interaction{},
-                                                   hvsph::ShockTube::recommended_settings());
+    return hvsph::shock_tube_scheme(scheme).run(tube, hvsph::ShockTube::recommended_settings());
   };
   Row row{case_name, scheme, n, once()};
   for (int repeat = 1; repeat < 5 && row.r.wall_seconds < 1.0; ++repeat) {
     row.r.wall_seconds = std::min(row.r.wall_seconds, once().wall_seconds);
   }
   return row;
-}
-
-Row run_scheme(const std::string& case_name, const std::string& scheme, int n) {
-  if (scheme == "standard") return run<hvsph::Standard<>>(case_name, scheme, n);
-  if (scheme == "riemann") return run<hvsph::Riemann>(case_name, scheme, n);
-  if (scheme == "riemann-kc") return run<hvsph::RiemannKinematic>(case_name, scheme, n);
-  if (scheme == "riemann2-kc") return run<hvsph::Riemann2Kinematic>(case_name, scheme, n);
-  return run<hvsph::Riemann2>(case_name, scheme, n);
 }
 
 // Least-squares slope of log L1 against log N over 400 ≤ N ≤ 3200 (the acceptance range), of
@@ -215,8 +205,8 @@ int main(int argc, char** argv) {
     std::cerr << "--output-dir: cannot create " << out_dir << ": " << made.message() << "\n";
     return 2;
   }
-  const std::vector<std::string> schemes{"standard", "riemann", "riemann-kc", "riemann2",
-                                          "riemann2-kc"};
+  std::vector<std::string> schemes;
+  for (const hvsph::ShockTubeScheme& s : hvsph::shock_tube_schemes()) schemes.push_back(s.name);
   std::string cheapest;  // one line per (case, error level) with two or more schemes reaching it
   std::vector<std::pair<std::string, double>> cheapest_levels;  // below the coarsest level
   RowTable rows;

@@ -29,31 +29,11 @@
 
 namespace {
 
-// The run-time interaction name picks a compile-time type here, at the edge.
-using Runner = hvsph::ShockTubeResult (*)(const hvsph::ShockTube&, const hvsph::SolverSettings&);
-
-template <class Interaction>
-hvsph::ShockTubeResult run_with(const hvsph::ShockTube& tube, const hvsph::SolverSettings& s) {
-  return hvsph::simulate_shock_tube<Interaction>(tube, Interaction{}, s);
-}
-
-struct InteractionEntry {
-  std::string_view name;
-  Runner run;
-};
-
-constexpr std::array<InteractionEntry, 4> interactions{{
-    {"standard",
-     &run_with<hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>>},
-    {"riemann", &run_with<hvsph::Riemann>},
-    {"riemann2", &run_with<hvsph::Riemann2>},
-    {"riemann-kc", &run_with<hvsph::RiemannKinematic>},
-}};
-
+// The run-time interaction name picks a compiled type through hvsph::shock_tube_schemes().
 std::string known_interactions() {
   std::string out;
-  for (const InteractionEntry& entry : interactions) {
-    out += (out.empty() ? "" : ", ") + std::string(entry.name);
+  for (const hvsph::ShockTubeScheme& scheme : hvsph::shock_tube_schemes()) {
+    out += (out.empty() ? "" : ", ") + std::string(scheme.name);
   }
   return out;
 }
@@ -198,7 +178,7 @@ int main(int argc, char** argv) {
       ->type_name("N");
   app.add_option("--interaction", interaction_name,
                  "Pair interaction: " + known_interactions() +
-                     " (riemann2 = reconstructed, riemann-kc = kinematic continuity)")
+                     " (riemann2 = reconstructed, -kc = kinematic continuity)")
       ->capture_default_str();
   app.add_option("--output", output,
                  "CSV of the particles in the domain: x,rho,u,p,e,rho_exact,u_exact,p_exact")
@@ -220,7 +200,7 @@ int main(int argc, char** argv) {
   const auto given = [&](const char* option) { return app.count(option) > 0; };
 
   // Every option is checked before any work starts.
-  const InteractionEntry* interaction = nullptr;
+  const hvsph::ShockTubeScheme* interaction = nullptr;
   hvsph::ShockTube tube;
   try {
     try {
@@ -228,12 +208,10 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--case: ") + e.what());
     }
-    for (const InteractionEntry& entry : interactions) {
-      if (entry.name == interaction_name) interaction = &entry;
-    }
-    if (interaction == nullptr) {
-      throw UsageError("--interaction: unknown interaction '" + interaction_name +
-                       "' (known: " + known_interactions() + ")");
+    try {
+      interaction = &hvsph::shock_tube_scheme(interaction_name);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--interaction: ") + e.what());
     }
     if (given("--left")) {
       require_count("--left", left, 3, "RHO,U,P");

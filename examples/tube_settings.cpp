@@ -13,18 +13,18 @@
 
 namespace {
 
-template <class Interaction>
-double sod_l1(double eta, double ramp, const std::string& case_name) {
+double sod_l1(const hvsph::ShockTubeScheme& scheme, double eta, double ramp,
+              const std::string& case_name) {
   hvsph::ShockTube tube = hvsph::shock_tube_case(case_name).tube;
   tube.pressure_ramp = ramp;
   hvsph::SolverSettings settings = hvsph::ShockTube::recommended_settings();
   settings.eta = eta;
-  return hvsph::simulate_shock_tube<Interaction>(tube, Interaction{}, settings).l1_rho;
+  return scheme.run(tube, settings).l1_rho;
 }
 
-template <class Interaction>
-void table(std::ostream& doc, const char* name, const std::string& case_name,
+void table(std::ostream& doc, const hvsph::ShockTubeScheme& scheme, const std::string& case_name,
            const std::vector<double>& etas, const std::vector<double>& ramps) {
+  const char* name = scheme.name;
   doc << "| " << name << " |";
   for (const double ramp : ramps) doc << " ramp " << ramp << " |";
   doc << "\n|---|";
@@ -35,7 +35,7 @@ void table(std::ostream& doc, const char* name, const std::string& case_name,
     std::snprintf(cell, sizeof cell, "| η = %.2f |", eta);
     doc << cell;
     for (const double ramp : ramps) {
-      std::snprintf(cell, sizeof cell, " %.4f |", sod_l1<Interaction>(eta, ramp, case_name));
+      std::snprintf(cell, sizeof cell, " %.4f |", sod_l1(scheme, eta, ramp, case_name));
       doc << cell;
     }
     doc << '\n';
@@ -84,10 +84,9 @@ int main(int argc, char** argv) {
          "on them. A sharp start (ramp 0) costs the first-order Riemann scheme most, since its "
          "pairs then see the full pressure jump across several smoothing lengths in the first "
          "steps.\n\n";
-  table<hvsph::Standard<>>(doc, "standard", case_name, etas, ramps);
-  table<hvsph::Riemann>(doc, "riemann", case_name, etas, ramps);
-  table<hvsph::RiemannKinematic>(doc, "riemann-kc", case_name, etas, ramps);
-  table<hvsph::Riemann2>(doc, "riemann2", case_name, etas, ramps);
+  for (const char* name : {"standard", "riemann", "riemann-kc", "riemann2"}) {
+    table(doc, hvsph::shock_tube_scheme(name), case_name, etas, ramps);
+  }
   std::cerr << "wrote " << output << "\n";
   return 0;
 }

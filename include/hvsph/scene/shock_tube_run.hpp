@@ -1,9 +1,13 @@
 #pragma once
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "hvsph/analysis/conservation.hpp"
+#include "hvsph/interaction/riemann_contact.hpp"
+#include "hvsph/interaction/standard.hpp"
 #include "hvsph/analysis/l1_error.hpp"
 #include "hvsph/kernel/cubic_bspline.hpp"
 #include "hvsph/scene/shock_tube.hpp"
@@ -95,6 +99,48 @@ ShockTubeResult simulate_shock_tube(const ShockTube& tube, Interaction interacti
   r.l1_p = l1_error(x_all, p_all, tube.domain_lo, tube.domain_hi,
                     [&](double x) { return at(x).p; });
   return r;
+}
+
+//! A compiled interaction of the shock-tube runs under its run-time name: the small dispatch
+//! table at the edge of the examples (a name picks a type once; no switch in the hot loops).
+struct ShockTubeScheme {
+  const char* name;
+  const char* description;
+  ShockTubeResult (*run)(const ShockTube&, const SolverSettings&);
+};
+
+namespace detail {
+template <class Interaction>
+ShockTubeResult run_shock_tube_with(const ShockTube& tube, const SolverSettings& settings) {
+  return simulate_shock_tube<Interaction>(tube, Interaction{}, settings);
+}
+}  // namespace detail
+
+//! Every interaction the shock-tube examples and studies can run.
+inline const std::vector<ShockTubeScheme>& shock_tube_schemes() {
+  static const std::vector<ShockTubeScheme> schemes{
+      {"standard", "seed eqs. (4)-(6), Monaghan viscosity, artificial conductivity",
+       &detail::run_shock_tube_with<Standard<MonaghanViscosity, ArtificialConductivity>>},
+      {"riemann", "seed eqs. (7)-(13), first order",
+       &detail::run_shock_tube_with<Riemann>},
+      {"riemann-kc", "riemann with the continuity equation of seed eq. (4)",
+       &detail::run_shock_tube_with<RiemannKinematic>},
+      {"riemann2", "riemann with limited linear reconstruction",
+       &detail::run_shock_tube_with<Riemann2>},
+      {"riemann2-kc", "riemann2 with the continuity equation of seed eq. (4)",
+       &detail::run_shock_tube_with<Riemann2Kinematic>},
+  };
+  return schemes;
+}
+
+//! The scheme called `name`; throws std::invalid_argument listing the known names.
+inline const ShockTubeScheme& shock_tube_scheme(const std::string& name) {
+  std::string known;
+  for (const ShockTubeScheme& s : shock_tube_schemes()) {
+    if (name == s.name) return s;
+    known += (known.empty() ? "" : ", ") + std::string(s.name);
+  }
+  throw std::invalid_argument("unknown interaction '" + name + "' (known: " + known + ")");
 }
 
 }  // namespace hvsph
