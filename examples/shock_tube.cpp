@@ -30,13 +30,7 @@
 namespace {
 
 // The run-time interaction name picks a compiled type through hvsph::shock_tube_schemes().
-std::string known_interactions() {
-  std::string out;
-  for (const hvsph::ShockTubeScheme& scheme : hvsph::shock_tube_schemes()) {
-    out += (out.empty() ? "" : ", ") + std::string(scheme.name);
-  }
-  return out;
-}
+std::string known_interactions() { return hvsph::detail::joined_names(hvsph::shock_tube_schemes()); }
 
 //! A bad option: exit status 2, nothing run or written.
 struct UsageError : std::runtime_error {
@@ -155,11 +149,9 @@ int main(int argc, char** argv) {
   bool overwrite = false, json = false;
   hvsph::SolverSettings settings = hvsph::ShockTube::recommended_settings();
 
-  std::string known_cases;
-  for (const hvsph::ShockTubeCase& c : hvsph::shock_tube_cases()) {
-    known_cases += (known_cases.empty() ? "" : ", ") + std::string(c.name);
-  }
-  app.add_option("--case", case_name, "Preset: " + known_cases)->capture_default_str();
+  app.add_option("--case", case_name,
+                 "Preset: " + hvsph::detail::joined_names(hvsph::shock_tube_cases()))
+      ->capture_default_str();
   const auto list = [&](const char* name, std::vector<double>& v, const char* what,
                         const char* form) {
     app.add_option(name, v, what)->delimiter(',')->allow_extra_args(false)->type_name(form);

@@ -4,6 +4,8 @@
 // lands on its end time; and bad input is rejected with messages that name the field.
 #include <doctest/doctest.h>
 
+#include "support.hpp"
+
 
 #include <hvsph/analysis/conservation.hpp>
 #include <hvsph/dimension/cartesian.hpp>
@@ -63,20 +65,6 @@ Particles<Line> random_particles(std::uint32_t seed, int n = 60) {
 
 template <class I>
 using SolverOf = hvsph::Solver<Line, CubicBSpline, I, IdealGas>;
-
-template <class F>
-std::string what_of(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "<no exception>";
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 //! Σ m over particles in creation (id) order, so the sum does not depend on the solver's
 //! memory order.

@@ -3,6 +3,8 @@
 // Units of the Mie-Grüneisen cases: g/cm³, km/s, GPa, MJ/kg (a consistent set: ρ c² in GPa).
 #include <doctest/doctest.h>
 
+#include "support.hpp"
+
 #include <hvsph/concepts.hpp>
 #include <hvsph/eos/ideal_gas.hpp>
 #include <hvsph/eos/mie_gruneisen.hpp>
@@ -45,20 +47,6 @@ double fd_sound_speed_squared(const Eos& eos, double rho, double e, double e_sca
                        (2.0 * de);
   const double p = eos.state(rho, e).pressure;
   return dp_drho + p / (rho * rho) * dp_de;
-}
-
-template <class F>
-std::string what_of(F&& make) {
-  try {
-    make();
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  return "<no exception>";
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 //! (∂p/∂ρ)_e as the library sees it, recovered from its c²: c² - p Γ0 ρ0/ρ² (physics.md §1).

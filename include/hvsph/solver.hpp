@@ -98,6 +98,8 @@ class Solver {
                       "particles.material[" + std::to_string(i) + "]",
                       "< " + std::to_string(materials_.size()), particles_.material[i]);
     }
+    update_smoothing_lengths();
+    search_.build(particles_.x, particles_.h, K::support);
     reorder();
     initial_budget_ = budget();
   }
@@ -194,9 +196,9 @@ class Solver {
     return materials_[particles_.material[i]].state(particles_.rho[i], particles_.e[i]);
   }
 
+  //! Puts the particles in the cell order of the last neighbour build (one step old at most: good
+  //! enough for memory locality); the next rate evaluation rebuilds the search anyway.
   void reorder() {
-    update_smoothing_lengths();
-    search_.build(particles_.x, particles_.h, K::support);
     particles_.permute(search_.cell_order());
   }
 

@@ -8,11 +8,11 @@
 
 namespace hvsph {
 
-//! L1 error (1/(B - A)) ∫_A^B |q - q_exact| dx of particle values q_i at x_i, with each particle
-//! standing for its 1D Voronoi cell (midpoints to its neighbours) clipped to [A, B].
+//! ∫_a^b |q - q_exact| dx of particle values q_i at x_i, each particle standing for its 1D
+//! Voronoi cell (midpoints to its neighbours) clipped to [a, b]; 0 when b ≤ a.
 template <class Exact>
-double l1_error(std::span<const double> x, std::span<const double> q, double a, double b,
-                Exact&& q_exact) {
+double l1_integral(std::span<const double> x, std::span<const double> q, double a, double b,
+                   Exact&& q_exact) {
   std::vector<std::size_t> order(x.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return x[i] < x[j]; });
@@ -24,7 +24,14 @@ double l1_error(std::span<const double> x, std::span<const double> q, double a, 
     const double width = std::min(hi, b) - std::max(lo, a);
     if (width > 0.0) sum += width * std::abs(q[i] - q_exact(x[i]));
   }
-  return sum / (b - a);
+  return sum;
+}
+
+//! L1 error (1/(B - A)) ∫_A^B |q - q_exact| dx, as l1_integral.
+template <class Exact>
+double l1_error(std::span<const double> x, std::span<const double> q, double a, double b,
+                Exact&& q_exact) {
+  return l1_integral(x, q, a, b, q_exact) / (b - a);
 }
 
 }  // namespace hvsph

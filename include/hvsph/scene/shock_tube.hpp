@@ -6,6 +6,7 @@
 
 #include "hvsph/analysis/exact_riemann.hpp"
 #include "hvsph/detail/checks.hpp"
+#include "hvsph/detail/named.hpp"
 #include "hvsph/dimension/cartesian.hpp"
 #include "hvsph/eos/ideal_gas.hpp"
 #include "hvsph/particles.hpp"
@@ -159,12 +160,7 @@ inline std::vector<ShockTubeCase> shock_tube_cases() {
 
 //! The case called `name`; throws std::invalid_argument listing the known names.
 inline ShockTubeCase shock_tube_case(const std::string& name) {
-  std::string known;
-  for (const ShockTubeCase& c : shock_tube_cases()) {
-    if (name == c.name) return c;
-    known += (known.empty() ? "" : ", ") + std::string(c.name);
-  }
-  throw std::invalid_argument("unknown case '" + name + "' (known: " + known + ")");
+  return detail::find_named(shock_tube_cases(), name, "case");
 }
 
 }  // namespace hvsph

@@ -9,6 +9,7 @@
 #include "hvsph/interaction/riemann_contact.hpp"
 #include "hvsph/interaction/standard.hpp"
 #include "hvsph/analysis/l1_error.hpp"
+#include "hvsph/detail/named.hpp"
 #include "hvsph/kernel/cubic_bspline.hpp"
 #include "hvsph/scene/shock_tube.hpp"
 #include "hvsph/solver.hpp"
@@ -87,9 +88,7 @@ ShockTubeResult simulate_shock_tube(const ShockTube& tube, Interaction interacti
   const double m2 = std::clamp(contact + 0.5 * (w.right_tail - w.contact) * tube.t_end,
                                tube.domain_lo, tube.domain_hi);
   const auto part = [&](double a, double b) {  // share of ∫_a^b |ρ - ρ_exact| dx in l1_rho
-    return b > a ? l1_error(x_all, rho_all, a, b, rho_exact) * (b - a) /
-                       (tube.domain_hi - tube.domain_lo)
-                 : 0.0;
+    return l1_integral(x_all, rho_all, a, b, rho_exact) / (tube.domain_hi - tube.domain_lo);
   };
   r.l1_rho_left_wave = part(tube.domain_lo, m1);
   r.l1_rho_contact = part(m1, m2);
@@ -135,12 +134,7 @@ inline const std::vector<ShockTubeScheme>& shock_tube_schemes() {
 
 //! The scheme called `name`; throws std::invalid_argument listing the known names.
 inline const ShockTubeScheme& shock_tube_scheme(const std::string& name) {
-  std::string known;
-  for (const ShockTubeScheme& s : shock_tube_schemes()) {
-    if (name == s.name) return s;
-    known += (known.empty() ? "" : ", ") + std::string(s.name);
-  }
-  throw std::invalid_argument("unknown interaction '" + name + "' (known: " + known + ")");
+  return detail::find_named(shock_tube_schemes(), name, "interaction");
 }
 
 }  // namespace hvsph
