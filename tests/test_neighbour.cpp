@@ -38,10 +38,17 @@ struct Cloud {
   std::vector<double> h;
 };
 
+//! The neighbours of i in the order the search lists them.
+template <class S>
+std::vector<std::uint32_t> listed_neighbours(const S& search, std::size_t i) {
+  std::vector<std::uint32_t> out;
+  for (const std::uint32_t j : search.neighbours(i)) out.push_back(j);
+  return out;
+}
+
 template <class S>
 std::vector<std::uint32_t> sorted_neighbours(const S& search, std::size_t i) {
-  const auto span = search.neighbours(i);
-  std::vector<std::uint32_t> out(span.begin(), span.end());
+  std::vector<std::uint32_t> out = listed_neighbours(search, i);
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -212,6 +219,19 @@ void compare_with_brute_force(std::uint32_t seed) {
     }
     CHECK(asymmetric == 0);
     CHECK(wrong == 0);
+    // Codes that hold differences of at most 1 or 3 escape most entries: the decoded lists must
+    // be the default coding's, entry for entry.
+    for (const std::uint32_t largest_difference : {1u, 3u}) {
+      CAPTURE(largest_difference);
+      hvsph::CellList<D> escaping(largest_difference);
+      escaping.build(c.x, c.h, support);
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (listed_neighbours(escaping, i) != listed_neighbours(cells, i)) ++differ;
+      }
+      CHECK(differ == 0);
+      CHECK(escaping.pair_count() == cells.pair_count());
+    }
     // not vacuous: every set but these has pairs
     if (c.name != "one particle" && c.name != "lattice, h = 0.125000") CHECK(pairs > 0);
     if (c.name == "lattice, h = 0.125000") CHECK(pairs == 0);
@@ -239,10 +259,76 @@ TEST_CASE("CellList: pairs exactly at the reach are excluded, just inside includ
   const std::vector<double> h{0.125, 0.125, 0.125};
   cells.build(x, h, 2.0);  // reach 0.25
   CHECK(cells.neighbours(0).size() == 0);
-  REQUIRE(cells.neighbours(1).size() == 1);
-  CHECK(cells.neighbours(1)[0] == 2);
-  REQUIRE(cells.neighbours(2).size() == 1);
-  CHECK(cells.neighbours(2)[0] == 1);
+  CHECK(cells.neighbours(0).empty());
+  CHECK(listed_neighbours(cells, 1) == std::vector<std::uint32_t>{2});
+  CHECK(listed_neighbours(cells, 2) == std::vector<std::uint32_t>{1});
+}
+
+TEST_CASE("neighbour codes: runs of differences and escapes decode to the indices coded") {
+  namespace codes = hvsph::neighbour_codes;
+  // two runs, as a list of narrow and transposed entries; steps back and forth, and jumps
+  // beyond a code (|d| > 0x7FFF) escape
+  const std::vector<std::vector<std::uint32_t>> runs{
+      {5, 6, 9, 2, 1, 0x7FFF + 1, 13, 70000, 70000 - 0x7FFF, 150000},
+      {3, 4, 0x7FFF'FFFF, 0xFFFF'FFFE}};
+  std::vector<std::uint16_t> stream(64);
+  std::uint16_t* out = stream.data();
+  std::vector<std::uint32_t> expected;
+  std::size_t predicted = 0;
+  for (const auto& run : runs) {
+    for (std::size_t s = 0; s < run.size(); ++s) {
+      const std::uint32_t previous = s > 0 ? run[s - 1] : 0;
+      predicted += codes::size(run[s], previous, s == 0, codes::largest_difference);
+      out = codes::put(out, run[s], previous, s == 0, codes::largest_difference);
+      expected.push_back(run[s]);
+    }
+  }
+  // run 1: an escape (3), six differences (0x8000 - 1 and 13 - 0x8000 are the largest), an
+  // escape (70000 - 13), one (-0x7FFF), an escape; run 2: an escape, one, two escapes
+  const std::ptrdiff_t written = out - stream.data();
+  CHECK(written == 3 + 6 + 3 + 1 + 3 + 3 + 1 + 3 + 3);
+  CHECK(static_cast<std::size_t>(written) == predicted);
+  std::vector<std::uint32_t> iterated;
+  for (const std::uint32_t j : codes::Range(stream.data(), out)) iterated.push_back(j);
+  CHECK(iterated == expected);
+  std::vector<std::uint32_t> buffer;
+  const auto decoded = codes::Range(stream.data(), out).decode_into(buffer);
+  CHECK(std::vector<std::uint32_t>(decoded.begin(), decoded.end()) == expected);
+  CHECK(codes::Range(stream.data(), out).size() == expected.size());
+  CHECK(codes::Range(stream.data(), stream.data()).empty());
+  CHECK(codes::no_escape(0x0001'0002'FFFF'0003u));
+  CHECK_FALSE(codes::no_escape(0x0001'0000'FFFF'0003u));
+  CHECK_FALSE(codes::no_escape(0x0001'0002'FFFF'0000u));
+}
+
+TEST_CASE("CellList: the lists take about 2 bytes a pair") {
+  // a 3D lattice at h = 1.2 spacings: about 50 neighbours a particle (fewer at the surface)
+  using V = Space::Vector;
+  const int side = 24;
+  std::vector<V> x;
+  for (int a = 0; a < side; ++a) {
+    for (int b = 0; b < side; ++b) {
+      for (int c = 0; c < side; ++c) x.emplace_back(a, b, c);
+    }
+  }
+  std::vector<double> h(x.size(), 1.2);
+  // and with h spread by ±5 %, so that half of every list is transposed entries
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> spread(0.95, 1.05);
+  std::vector<double> h_spread(x.size());
+  for (double& v : h_spread) v = 1.2 * spread(rng);
+  for (const auto* hs : {&h, &h_spread}) {
+    hvsph::CellList<Space> cells;
+    cells.build(x, *hs, 2.0);
+    const double n = static_cast<double>(x.size());
+    const double pairs = static_cast<double>(cells.pair_count());
+    CAPTURE(pairs / n);
+    CAPTURE(static_cast<double>(cells.memory_bytes()) / n);
+    CHECK(pairs / n > 45.0);
+    // codes 2 bytes a pair (+1/16 slack), escapes 6 and offsets 8 bytes a particle, and the cell
+    // order and cells a few more: well below the 4 bytes a pair of 32-bit indices
+    CHECK(static_cast<double>(cells.memory_bytes()) < 2.25 * pairs + 32.0 * n);
+  }
 }
 
 TEST_CASE("CellList: rebuilding with new positions replaces the lists") {
@@ -264,6 +350,9 @@ TEST_CASE("CellList: zero or non-finite smoothing lengths are rejected") {
   CHECK_THROWS_AS(cells.build({V(0.0), V(1.0)}, {0.0, 0.0}, 2.0), std::invalid_argument);
   CHECK_THROWS_AS(cells.build({V(0.0)}, {std::numeric_limits<double>::infinity()}, 2.0),
                   std::invalid_argument);
+  CHECK_THROWS_WITH_AS(hvsph::CellList<hvsph::Line>(0u), doctest::Contains("largest_difference"),
+                       std::invalid_argument);
+  CHECK_THROWS_AS(hvsph::CellList<hvsph::Line>(32768u), std::invalid_argument);
 }
 
 // One CellList rebuilt over sets whose pair counts grow and shrink: its blocks' regions are
@@ -292,7 +381,7 @@ TEST_CASE("CellList: a reused search gives the same lists as a fresh one, for an
       std::size_t mismatches = 0;
       for (std::size_t i = 0; i < c.x.size(); ++i) {
         if (sorted_neighbours(reused, i) != sorted_neighbours(brute, i)) ++mismatches;
-        const auto list = reused.neighbours(i);
+        const std::vector<std::uint32_t> list = listed_neighbours(reused, i);
         flat.insert(flat.end(), list.begin(), list.end());
         flat.push_back(std::numeric_limits<std::uint32_t>::max());  // list separator
       }

@@ -1,6 +1,7 @@
 #pragma once
 #include <concepts>
 #include <cstdint>
+#include <ranges>
 #include <span>
 #include <vector>
 
@@ -48,8 +49,13 @@ concept EquationOfState = requires(const E& eos, double rho, double e) {
   { eos.state(rho, e) } -> std::same_as<EosState>;
 };
 
+//! A range of neighbour indices: a std::span, or a list decoded as it is iterated.
+template <class R>
+concept NeighbourRange =
+    std::ranges::input_range<R> && std::convertible_to<std::ranges::range_reference_t<R>, std::uint32_t>;
+
 //! A neighbour search: `build(x, h, support)` finds every pair closer than support·max(h_i, h_j);
-//! `neighbours(i)` lists the j of particle i (never i itself); `cell_order()` is a permutation
+//! `neighbours(i)` lists the j of particle i (never i itself), a NeighbourRange; `cell_order()` is a permutation
 //! that puts particles in memory order of the search (identity if it has none); `pair_count()`
 //! the number of directed pairs found.
 template <class S, class D>
@@ -57,7 +63,7 @@ concept NeighbourSearch =
     Dimension<D> && requires(S s, const S& cs, const std::vector<typename D::Vector>& x,
                              const std::vector<double>& h, double support, std::size_t i) {
       s.build(x, h, support);
-      { cs.neighbours(i) } -> std::convertible_to<std::span<const std::uint32_t>>;
+      { cs.neighbours(i) } -> NeighbourRange;
       { cs.cell_order() } -> std::convertible_to<std::span<const std::uint32_t>>;
       { cs.pair_count() } -> std::convertible_to<std::size_t>;
     };

@@ -530,6 +530,19 @@ class Solver {
     }
   }
 
+  //! Per-thread room for one particle's decoded neighbour indices (coded searches only).
+  using NeighbourBuffer = std::vector<std::uint32_t>;
+
+  //! The neighbours of i as a range of indices: a coded list (CellList) is decoded into
+  //! `buffer` first, in a loop of its own, so the pair loop runs over plain indices.
+  decltype(auto) neighbours_of(std::size_t i, NeighbourBuffer& buffer) const {
+    if constexpr (requires { search_.neighbours(i).decode_into(buffer); }) {
+      return search_.neighbours(i).decode_into(buffer);
+    } else {
+      return search_.neighbours(i);
+    }
+  }
+
   //! Pair geometry of (i, j); false for coincident particles, which exert no force.
   bool geometry(std::size_t i, std::size_t j, PairGeometry<D>& g) const {
     const Vector dx = search_positions()[j] - particles_.x[i];
@@ -564,14 +577,17 @@ class Solver {
     if constexpr (I::needs_gradients) compute_gradients();
     rates_.resize(n);
     signal_.assign(n, 0.0);
-    HVSPH_PARALLEL_FOR_DYNAMIC
+    HVSPH_PRAGMA(omp parallel)
+    {
+    NeighbourBuffer buffer;
+    HVSPH_PRAGMA(omp for schedule(dynamic, 256))
     for (std::size_t i = 0; i < n; ++i) {
       const State a = load(i);
       PairRate<D> sum;
       double v_sig = a.c;
       PairGeometry<D> g;
       [[maybe_unused]] GeometricSum<D> hoop;
-      for (const std::uint32_t j : search_.neighbours(i)) {
+      for (const std::uint32_t j : neighbours_of(i, buffer)) {
         if (!geometry(i, j, g)) continue;
         State b = load(j);
         [[maybe_unused]] const double planar_mass = b.mass;
@@ -600,6 +616,7 @@ class Solver {
       rates_.de[i] = sum.de;
       signal_[i] = v_sig;
     }
+    }
   }
 
   //! Kernel-corrected SPH gradients of p and v, exact for linear fields:
@@ -609,13 +626,16 @@ class Solver {
     const std::size_t n = particles_.size();
     grad_p_.resize(n);
     grad_v_.resize(n);
-    HVSPH_PARALLEL_FOR_DYNAMIC
+    HVSPH_PRAGMA(omp parallel)
+    {
+    NeighbourBuffer buffer;
+    HVSPH_PRAGMA(omp for schedule(dynamic, 256))
     for (std::size_t i = 0; i < n; ++i) {
       Matrix m = Matrix::Zero();
       Vector gp = Vector::Zero();
       Matrix gv = Matrix::Zero();
       PairGeometry<D> g;
-      for (const std::uint32_t j : search_.neighbours(i)) {
+      for (const std::uint32_t j : neighbours_of(i, buffer)) {
         if (!geometry(i, j, g)) continue;
         const std::size_t k = source_of(j);
         const double volume = D::volume(particles_.m[k], particles_.rho[k], particles_.x[k]);
@@ -637,6 +657,7 @@ class Solver {
       // Too few neighbours to fit a gradient: fall back to first order at this particle.
       grad_p_[i] = invertible ? Vector(inverse.transpose() * gp) : Vector::Zero();
       grad_v_[i] = invertible ? Matrix(gv * inverse) : Matrix::Zero();
+    }
     }
   }
 

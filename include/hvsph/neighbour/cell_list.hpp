@@ -13,6 +13,7 @@
 
 #include "hvsph/concepts.hpp"
 #include "hvsph/detail/openmp.hpp"
+#include "hvsph/neighbour/neighbour_codes.hpp"
 
 namespace hvsph {
 
@@ -61,7 +62,7 @@ void fill_neighbour_lists(NeighbourLists& lists, const std::vector<Vector>& x,
 
 //! Cell-list neighbour search (Hockney & Eastwood 1988, §8-4) for smoothing lengths that may
 //! differ by orders of magnitude (a shock tube of density ratio 1000, expanding debris).
-//! Cells have the size support·median(h), and particles are counting-sorted by cell;
+//! Cells have the size support·median(h)/2, and particles are counting-sorted by cell;
 //! `cell_order()` is that sort, which the solver applies to the particle arrays so that
 //! neighbours are also neighbours in memory. Each particle i scans the cells within support·h_i
 //! for the j with h_j ≤ h_i; the pairs where j has the larger h are the transpose of those lists.
@@ -71,22 +72,36 @@ void fill_neighbour_lists(NeighbourLists& lists, const std::vector<Vector>& x,
 //! are joined in particle order, so the lists do not depend on the thread count); the candidates
 //! are read from a copy of x and h in cell order, so a scan walks memory forwards; the
 //! transpose is merged into the same array in place. Buffers are kept between builds.
+//!
+//! Storage: the lists are 16-bit codes of index differences (neighbour/neighbour_codes.hpp),
+//! about 2 bytes a pair instead of 4 while the particles are in cell order (in a shuffled order
+//! most differences need an escape of 6 bytes); neighbours(i) decodes them as it is iterated.
 template <Dimension D>
 class CellList {
  public:
   using Vector = typename D::Vector;
+
+  CellList() = default;
+  //! A search whose codes hold index differences of at most `largest_difference` (1 .. 32767,
+  //! the default being the most a code holds): a small value makes most entries escapes, for tests.
+  explicit CellList(std::uint32_t largest_difference) : largest_difference_(largest_difference) {
+    if (largest_difference < 1 || largest_difference > neighbour_codes::largest_difference) {
+      throw std::invalid_argument("CellList: largest_difference must be in 1 .. 32767, got " +
+                                  std::to_string(largest_difference));
+    }
+  }
 
   //! Finds every pair closer than support·max(h_i, h_j).
   void build(const std::vector<Vector>& x, const std::vector<double>& h, double support) {
     const std::size_t n = x.size();
     order_.resize(n);
     if (n == 0) {
-      lists_ = NeighbourLists{};
+      lists_ = CodedNeighbourLists{};
       return;
     }
     bin(x, h, support);
     gather_narrow(x, h, support);
-    merge_transpose(h);
+    if (!equal_h_) merge_transpose(h);  // with equal h the narrow lists are complete
     release_scratch();
   }
 
@@ -94,37 +109,43 @@ class CellList {
   //! them (cell_order() valid; neighbours() empty until the next build).
   void sort_into_cells(const std::vector<Vector>& x, const std::vector<double>& h, double support) {
     order_.resize(x.size());
-    lists_ = NeighbourLists{};
+    lists_ = CodedNeighbourLists{};
     if (x.empty()) return;
     bin(x, h, support);
     lists_.offsets.assign(x.size() + 1, 0);
     release_scratch();
   }
 
-  //! Neighbours of particle i (valid after build).
-  std::span<const std::uint32_t> neighbours(std::size_t i) const { return lists_.of(i); }
+  //! Neighbours of particle i (valid after build): a range of particle indices, decoded as it
+  //! is iterated; the narrow entries in cell order, then the transposed ones in increasing j.
+  neighbour_codes::Range neighbours(std::size_t i) const { return lists_.of(i); }
   //! Particle indices in cell order (valid after build).
   std::span<const std::uint32_t> cell_order() const { return order_; }
   //! Total number of directed neighbour pairs.
-  std::size_t pair_count() const { return lists_.indices.size(); }
+  std::size_t pair_count() const { return lists_.entries; }
   //! Bytes of the search's own arrays (capacity: what a run keeps between builds).
   std::size_t memory_bytes() const {
-    return lists_.offsets.capacity() * sizeof(std::uint64_t) +
-           lists_.indices.capacity() * sizeof(std::uint32_t) +
-           cell_of_.capacity() * sizeof(std::uint32_t) +
-           cell_start_.capacity() * sizeof(std::uint32_t) +
-           order_.capacity() * sizeof(std::uint32_t) + D::dims * sorted_x_[0].capacity() * sizeof(double) +
-           sorted_h_.capacity() * sizeof(double) + extra_.capacity() * sizeof(std::uint32_t) +
-           block_count_.capacity() * sizeof(std::uint32_t) + buffer_bytes();
+    const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    return bytes(lists_.offsets) + bytes(lists_.codes) + bytes(cell_of_) + bytes(cell_start_) +
+           bytes(order_) + D::dims * bytes(sorted_x_[0]) + bytes(sorted_h_) +
+           bytes(narrow_length_) + bytes(block_count_) + bytes(last_entry_) + scratch_bytes();
   }
 
  private:
   using Coordinates = std::array<std::int64_t, D::dims>;
 
-  std::size_t buffer_bytes() const {
+  std::size_t scratch_bytes() const {
     std::size_t bytes = 0;
-    for (const auto& b : buffers_) bytes += b.capacity() * sizeof(std::uint32_t);
+    for (const auto& b : buffers_) bytes += b.capacity() * sizeof(std::uint16_t);
+    for (const auto& r : scratch_) bytes += r.capacity() * sizeof(std::uint32_t);
     return bytes;
+  }
+
+  //! Particle j's narrow list (its first `length` codes), decoded into `buffer` (merge_transpose).
+  std::span<const std::uint32_t> narrow_list(std::size_t j, std::uint64_t length,
+                                             std::vector<std::uint32_t>& buffer) const {
+    const std::uint16_t* begin = lists_.codes.data() + lists_.offsets[j];
+    return neighbour_codes::Range(begin, begin + length).decode_into(buffer);
   }
 
   //! Cell size, grid, and the counting sort of the particles by linear cell index.
@@ -134,8 +155,9 @@ class CellList {
     std::nth_element(sorted_h_.begin(), sorted_h_.begin() + static_cast<std::ptrdiff_t>(n / 2),
                      sorted_h_.end());
     cell_size_ = 0.5 * support * sorted_h_[n / 2];
-    const double h_max = *std::max_element(h.begin(), h.end());
-    if (!(cell_size_ > 0.0) || !std::isfinite(support * h_max)) {
+    const auto [h_min, h_max] = std::minmax_element(h.begin(), h.end());
+    equal_h_ = *h_min == *h_max;
+    if (!(cell_size_ > 0.0) || !std::isfinite(support * *h_max)) {
       throw std::invalid_argument("CellList::build: support * h must be finite and > 0");
     }
     lower_ = x[0];
@@ -177,10 +199,11 @@ class CellList {
   }
 
   //! Narrow lists: for each i the j with h_j ≤ h_i within support·h_i, in one pass over the
-  //! candidates. Each thread takes a contiguous block of particles and writes into its own
-  //! region of the list array, sized from the same block's count in the last build (+1/16); the
-  //! regions are then closed up in block order, so the lists do not depend on the thread count
-  //! and need no second array. A block that outgrows its region continues in a spill buffer.
+  //! candidates, in cell order and coded as one run. Each thread takes a contiguous block of
+  //! particles and writes into its own region of the code array, sized from the same block's
+  //! codes in the last build (+1/16); the regions are then closed up in block order, so the lists
+  //! do not depend on the thread count and need no second array. A block that outgrows its
+  //! region continues in a spill buffer.
   void gather_narrow(const std::vector<Vector>& x, const std::vector<double>& h, double support) {
     const std::size_t n = x.size();
     lists_.offsets.resize(n + 1);
@@ -191,60 +214,74 @@ class CellList {
     for (std::size_t b = 0; b < blocks; ++b) {
       region_start[b + 1] = region_start[b] + last_block_total_[b] + last_block_total_[b] / 16 + 64;
     }
-    lists_.indices.resize(region_start[blocks]);
+    lists_.codes.resize(region_start[blocks]);
     buffers_.resize(blocks);
-    std::vector<std::uint64_t> in_region(blocks, 0), spilled(blocks, 0);
+    scratch_.resize(blocks);
+    std::vector<std::uint64_t> in_region(blocks, 0), spilled(blocks, 0), entries(blocks, 0);
+    const std::uint32_t largest_difference = largest_difference_;
     HVSPH_PARALLEL_FOR_BLOCKS
     for (std::size_t block = 0; block < blocks; ++block) {
       const std::size_t begin = n * block / blocks;
       const std::size_t end = n * (block + 1) / blocks;
-      std::uint32_t* const region = lists_.indices.data() + region_start[block];
+      std::uint16_t* const region = lists_.codes.data() + region_start[block];
       const std::size_t room = region_start[block + 1] - region_start[block];
-      std::vector<std::uint32_t>& spill = buffers_[block];
+      std::vector<std::uint16_t>& spill = buffers_[block];
+      std::vector<std::uint32_t>& found = scratch_[block];  // i's neighbours
       bool spilling = false;
-      std::size_t kept = 0;  // entries written to the region, or to the spill once spilling
+      std::size_t kept = 0;  // codes written to the region, or to the spill once spilling
+      std::uint64_t block_entries = 0;
       const std::uint32_t* order = order_.data();
       const double* sorted_h = sorted_h_.data();
       std::array<const double*, D::dims> sorted_x{};
       for (std::size_t d = 0; d < static_cast<std::size_t>(D::dims); ++d) sorted_x[d] = sorted_x_[d].data();
       for (std::size_t i = begin; i < end; ++i) {
-        std::size_t found = 0;
+        std::size_t count = 0;
         const Vector& xi = x[i];
         const double hi = h[i];
         const double reach = support * hi;
         const double reach2 = reach * reach;
         visit_rows(xi, reach, [&](std::uint64_t first_cell, std::uint64_t last_cell) {
           const std::uint32_t k_begin = cell_start_[first_cell], k_end = cell_start_[last_cell + 1];
-          const std::size_t candidates = k_end - k_begin;
-          if (!spilling && kept + candidates > room) {  // continue in the spill buffer
-            in_region[block] = kept;
-            spilling = true;
-            kept = 0;
+          if (found.size() < count + (k_end - k_begin)) {
+            found.resize(std::max<std::size_t>(2 * found.size(), count + (k_end - k_begin)));
           }
-          if (spilling && kept + candidates > spill.size()) {
-            spill.resize(std::max<std::size_t>(spill.size() + spill.size() / 4, kept + candidates));
-          }
-          std::uint32_t* dst = spilling ? spill.data() : region;
           // A branch-free compaction of the candidates within reach.
-          const std::size_t before = kept;
           for (std::uint32_t k = k_begin; k < k_end; ++k) {
             double r2 = 0.0;
             for (std::size_t d = 0; d < static_cast<std::size_t>(D::dims); ++d) {
               const double delta = sorted_x[d][k] - xi[static_cast<Eigen::Index>(d)];
               r2 += delta * delta;
             }
-            dst[kept] = order[k];
-            kept += static_cast<std::size_t>(sorted_h[k] <= hi) &
-                    static_cast<std::size_t>(r2 < reach2) & static_cast<std::size_t>(order[k] != i);
+            found[count] = order[k];
+            count += static_cast<std::size_t>(sorted_h[k] <= hi) &
+                     static_cast<std::size_t>(r2 < reach2) & static_cast<std::size_t>(order[k] != i);
           }
-          found += kept - before;
         });
-        lists_.offsets[i + 1] = found;  // a count for now
+        const std::size_t most = neighbour_codes::escape_size * count;
+        if (!spilling && kept + most > room) {  // continue in the spill buffer
+          in_region[block] = kept;
+          spilling = true;
+          kept = 0;
+        }
+        if (spilling && kept + most > spill.size()) {
+          spill.resize(std::max<std::size_t>(spill.size() + spill.size() / 4, kept + most));
+        }
+        std::uint16_t* const out_begin = (spilling ? spill.data() : region) + kept;
+        std::uint16_t* out = out_begin;
+        for (std::size_t s = 0; s < count; ++s) {
+          out = neighbour_codes::put(out, found[s], s > 0 ? found[s - 1] : 0, s == 0, largest_difference);
+        }
+        const auto written = static_cast<std::size_t>(out - out_begin);
+        kept += written;
+        block_entries += count;
+        lists_.offsets[i + 1] = written;  // a count for now
       }
       if (spilling) spilled[block] = kept;
       else in_region[block] = kept;
+      entries[block] = block_entries;
     }
     std::partial_sum(lists_.offsets.begin(), lists_.offsets.end(), lists_.offsets.begin());
+    lists_.entries = std::accumulate(entries.begin(), entries.end(), std::size_t{0});
     // Close up the regions (each moves left: no block outgrew its region) or, after a spill,
     // assemble the lists anew.
     bool any_spill = false;
@@ -255,23 +292,23 @@ class CellList {
     if (!any_spill) {
       std::uint64_t at = 0;
       for (std::size_t b = 0; b < blocks; ++b) {
-        const auto from = lists_.indices.begin() + static_cast<std::ptrdiff_t>(region_start[b]);
+        const auto from = lists_.codes.begin() + static_cast<std::ptrdiff_t>(region_start[b]);
         std::copy(from, from + static_cast<std::ptrdiff_t>(in_region[b]),
-                  lists_.indices.begin() + static_cast<std::ptrdiff_t>(at));
+                  lists_.codes.begin() + static_cast<std::ptrdiff_t>(at));
         at += in_region[b];
       }
-      lists_.indices.resize(at);
+      lists_.codes.resize(at);
     } else {
-      std::vector<std::uint32_t> joined;
+      std::vector<std::uint16_t> joined;
       joined.reserve(lists_.offsets[n] + lists_.offsets[n] / 16 + 64 * blocks);
       for (std::size_t b = 0; b < blocks; ++b) {
-        const auto from = lists_.indices.begin() + static_cast<std::ptrdiff_t>(region_start[b]);
+        const auto from = lists_.codes.begin() + static_cast<std::ptrdiff_t>(region_start[b]);
         joined.insert(joined.end(), from, from + static_cast<std::ptrdiff_t>(in_region[b]));
         joined.insert(joined.end(), buffers_[b].begin(),
                       buffers_[b].begin() + static_cast<std::ptrdiff_t>(spilled[b]));
-        std::vector<std::uint32_t>().swap(buffers_[b]);
+        std::vector<std::uint16_t>().swap(buffers_[b]);
       }
-      lists_.indices.swap(joined);
+      lists_.codes.swap(joined);
     }
   }
 
@@ -280,35 +317,60 @@ class CellList {
     for (auto& coordinate : sorted_x_) std::vector<double>().swap(coordinate);
     std::vector<double>().swap(sorted_h_);
     std::vector<std::uint32_t>().swap(cell_of_);
-    std::vector<std::uint32_t>().swap(extra_);
+    std::vector<std::uint32_t>().swap(narrow_length_);
     std::vector<std::uint32_t>().swap(block_count_);
+    std::vector<std::uint32_t>().swap(last_entry_);
+    for (auto& r : scratch_) std::vector<std::uint32_t>().swap(r);
   }
 
   //! lists(i) = narrow(i) followed by every j with h_j > h_i that has i in narrow(j), in
   //! increasing j, merged into the same array in place. The j are split into contiguous blocks,
-  //! one per thread; each block counts, then writes, its transposed entries of every i into
-  //! slots that follow the earlier blocks' (per-block counts), so the result is the serial
-  //! transpose's for any thread count.
+  //! one per thread; each block's entries of i are a run of their own (so a block codes them
+  //! without the others'), counted, then written into slots that follow the earlier blocks'
+  //! (per-block counts), so the lists are the serial transpose's for any thread count.
   void merge_transpose(const std::vector<double>& h) {
     const std::size_t n = h.size();
     const std::size_t blocks = std::min<std::size_t>(n, static_cast<std::size_t>(detail::max_threads()));
-    block_count_.assign(blocks * n, 0);  // block_count_[b n + i]: entries of i from block b
-    std::uint64_t total_extra = 0;
-    HVSPH_PRAGMA(omp parallel for schedule(static, 1) reduction(+ : total_extra))
-    for (std::size_t b = 0; b < blocks; ++b) {
-      std::uint32_t* count = block_count_.data() + b * n;
+    const std::uint32_t largest_difference = largest_difference_;
+    // narrow_length_[j]: j's narrow codes (the whole list, until the merge)
+    narrow_length_.resize(n);
+    HVSPH_PARALLEL_FOR
+    for (std::size_t j = 0; j < n; ++j) {
+      narrow_length_[j] = static_cast<std::uint32_t>(lists_.offsets[j + 1] - lists_.offsets[j]);
+    }
+    constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+    block_count_.assign(blocks * n, 0);  // block_count_[b n + i]: codes of i from block b
+    last_entry_.assign(blocks * n, none);  // last_entry_[b n + i]: the last j block b gave i
+    std::uint64_t total_entries = 0;
+    // Visits the transposed entries (i, j) of block b in increasing j, with the codes each takes.
+    const auto for_each_transposed = [&](std::size_t b, auto&& f) {
+      std::uint32_t* last = last_entry_.data() + b * n;
+      std::vector<std::uint32_t>& buffer = scratch_[b];
       for (std::size_t j = n * b / blocks; j < n * (b + 1) / blocks; ++j) {
-        for (const std::uint32_t i : lists_.of(j)) {
-          const bool transposed = h[j] > h[i];
-          count[i] += transposed;
-          total_extra += transposed;
+        for (const std::uint32_t i : narrow_list(j, narrow_length_[j], buffer)) {
+          if (h[j] > h[i]) {
+            const auto jj = static_cast<std::uint32_t>(j);
+            f(i, jj, last[i]);
+            last[i] = jj;
+          }
         }
       }
+    };
+    HVSPH_PRAGMA(omp parallel for schedule(static, 1) reduction(+ : total_entries))
+    for (std::size_t b = 0; b < blocks; ++b) {
+      std::uint32_t* count = block_count_.data() + b * n;
+      for_each_transposed(b, [&](std::uint32_t i, std::uint32_t j, std::uint32_t previous) {
+        count[i] += static_cast<std::uint32_t>(
+            neighbour_codes::size(j, previous, previous == none, largest_difference));
+        ++total_entries;
+      });
     }
-    if (total_extra == 0) return;  // equal smoothing lengths: the narrow lists are complete
-    // extra_[i]: i's transposed entries; block_count_ becomes each block's first slot in them
-    extra_.resize(n);
-    HVSPH_PARALLEL_FOR
+    if (total_entries == 0) return;  // no pair of unequal h: the narrow lists are complete
+    lists_.entries += total_entries;
+    // added[i]: codes i gains; block_count_ becomes each block's first slot after i's narrow list
+    std::vector<std::uint32_t> added(n);
+    std::uint64_t total_added = 0;
+    HVSPH_PRAGMA(omp parallel for schedule(static) reduction(+ : total_added))
     for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t sum = 0;
       for (std::size_t b = 0; b < blocks; ++b) {
@@ -316,35 +378,32 @@ class CellList {
         block_count_[b * n + i] = sum;
         sum += c;
       }
-      extra_[i] = sum;
+      added[i] = sum;
+      total_added += sum;
     }
     // Move each narrow list to its final place, last first (final offsets are never smaller).
-    const std::size_t narrow_size = lists_.indices.size();
-    lists_.indices.resize(narrow_size + total_extra);
-    std::uint64_t shift = total_extra;
+    const std::size_t narrow_size = lists_.codes.size();
+    lists_.codes.resize(narrow_size + total_added);
+    std::uint64_t shift = total_added;
     for (std::size_t i = n; i-- > 0;) {
       const std::uint64_t begin = lists_.offsets[i], end = lists_.offsets[i + 1];
-      shift -= extra_[i];
-      std::copy_backward(lists_.indices.begin() + static_cast<std::ptrdiff_t>(begin),
-                         lists_.indices.begin() + static_cast<std::ptrdiff_t>(end),
-                         lists_.indices.begin() + static_cast<std::ptrdiff_t>(end + shift));
-      lists_.offsets[i + 1] = end + shift + extra_[i];
-      extra_[i] = static_cast<std::uint32_t>(end - begin);  // now i's narrow length
+      shift -= added[i];
+      std::copy_backward(lists_.codes.begin() + static_cast<std::ptrdiff_t>(begin),
+                         lists_.codes.begin() + static_cast<std::ptrdiff_t>(end),
+                         lists_.codes.begin() + static_cast<std::ptrdiff_t>(end + shift));
+      lists_.offsets[i + 1] = end + shift + added[i];
     }
-    // Narrow list of j sits at [offsets[j], offsets[j] + extra_[j]); its transposed entries
-    // follow, block b's from slot block_count_[b n + i] on.
+    // The narrow list of j sits at [offsets[j], offsets[j] + narrow_length_[j]); its transposed
+    // codes follow, block b's from slot block_count_[b n + i] on.
+    std::fill(last_entry_.begin(), last_entry_.end(), none);
     HVSPH_PRAGMA(omp parallel for schedule(static, 1))
     for (std::size_t b = 0; b < blocks; ++b) {
       std::uint32_t* slot = block_count_.data() + b * n;
-      for (std::size_t j = n * b / blocks; j < n * (b + 1) / blocks; ++j) {
-        const std::uint64_t begin = lists_.offsets[j];
-        for (std::uint64_t k = begin; k < begin + extra_[j]; ++k) {
-          const std::uint32_t i = lists_.indices[k];
-          if (h[j] > h[i]) {
-            lists_.indices[lists_.offsets[i] + extra_[i] + slot[i]++] = static_cast<std::uint32_t>(j);
-          }
-        }
-      }
+      for_each_transposed(b, [&](std::uint32_t i, std::uint32_t j, std::uint32_t previous) {
+        std::uint16_t* const out = lists_.codes.data() + lists_.offsets[i] + narrow_length_[i] + slot[i];
+        slot[i] += static_cast<std::uint32_t>(
+            neighbour_codes::put(out, j, previous, previous == none, largest_difference) - out);
+      });
     }
   }
 
@@ -419,11 +478,15 @@ class CellList {
   std::vector<std::uint32_t> order_;
   std::array<std::vector<double>, D::dims> sorted_x_;  //!< x in cell order, by coordinate
   std::vector<double> sorted_h_;  //!< h in cell order
-  std::vector<std::vector<std::uint32_t>> buffers_;  //!< spill buffers, one per block (rarely used)
+  std::vector<std::vector<std::uint16_t>> buffers_;  //!< spill buffers, one per block (rarely used)
+  std::vector<std::vector<std::uint32_t>> scratch_;  //!< one particle's neighbours, per block
   std::vector<std::uint64_t> last_block_total_;      //!< each block's count in the last build
-  std::vector<std::uint32_t> extra_;
+  std::vector<std::uint32_t> narrow_length_;  //!< codes of each narrow list (merge_transpose)
   std::vector<std::uint32_t> block_count_;  //!< per block and particle (merge_transpose)
-  NeighbourLists lists_;
+  std::vector<std::uint32_t> last_entry_;   //!< per block and particle (merge_transpose)
+  std::uint32_t largest_difference_ = neighbour_codes::largest_difference;
+  bool equal_h_ = false;  //!< every particle has the same h (no transposed entries)
+  CodedNeighbourLists lists_;
 };
 
 //! O(N²) search with the same contract as CellList: the reference for tests.
