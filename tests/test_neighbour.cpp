@@ -268,26 +268,47 @@ TEST_CASE("neighbour codes: runs of differences and escapes decode to the indice
   namespace codes = hvsph::neighbour_codes;
   // two runs, as a list of narrow and transposed entries; steps back and forth, and jumps
   // beyond a code (|d| > 0x7FFF) escape
-  const std::vector<std::vector<std::uint32_t>> runs{
+  std::vector<std::vector<std::uint32_t>> runs{
       {5, 6, 9, 2, 1, 0x7FFF + 1, 13, 70000, 70000 - 0x7FFF, 150000},
       {3, 4, 0x7FFF'FFFF, 0xFFFF'FFFE}};
-  std::vector<std::uint16_t> stream(64);
+  std::vector<std::uint16_t> stream(512);
   std::uint16_t* out = stream.data();
   std::vector<std::uint32_t> expected;
   std::size_t predicted = 0;
-  for (const auto& run : runs) {
+  const auto put_run = [&](const std::vector<std::uint32_t>& run) {
     for (std::size_t s = 0; s < run.size(); ++s) {
       const std::uint32_t previous = s > 0 ? run[s - 1] : 0;
       predicted += codes::size(run[s], previous, s == 0, codes::largest_difference);
       out = codes::put(out, run[s], previous, s == 0, codes::largest_difference);
       expected.push_back(run[s]);
     }
-  }
+  };
+  for (const auto& run : runs) put_run(run);
   // run 1: an escape (3), six differences (0x8000 - 1 and 13 - 0x8000 are the largest), an
   // escape (70000 - 13), one (-0x7FFF), an escape; run 2: an escape, one, two escapes
-  const std::ptrdiff_t written = out - stream.data();
-  CHECK(written == 3 + 6 + 3 + 1 + 3 + 3 + 1 + 3 + 3);
-  CHECK(static_cast<std::size_t>(written) == predicted);
+  CHECK(out - stream.data() == 3 + 6 + 3 + 1 + 3 + 3 + 1 + 3 + 3);
+  // a third run, long enough for the decoder's eight and four codes at a time, with escapes
+  // (jumps of 100000) at several positions of its blocks
+  std::vector<std::uint32_t> long_run{1000};
+  for (std::uint32_t s = 1; s < 60; ++s) {
+    const bool jump = s % 9 == 0 || s == 30 || s == 31;
+    long_run.push_back(long_run.back() + (jump ? 100000u : 5u) - s % 4);
+  }
+  put_run(long_run);
+  CHECK(static_cast<std::size_t>(out - stream.data()) == predicted);
+  // put_run codes a run as put() does index by index, with and without escapes
+  for (const auto& run : {runs[0], long_run, std::vector<std::uint32_t>{7, 8, 6, 9}}) {
+    for (const std::uint32_t limit : {3u, codes::largest_difference}) {
+      std::vector<std::uint16_t> one_by_one(3 * run.size()), whole(3 * run.size());
+      std::uint16_t* end_one = one_by_one.data();
+      for (std::size_t s = 0; s < run.size(); ++s) {
+        end_one = codes::put(end_one, run[s], s > 0 ? run[s - 1] : 0, s == 0, limit);
+      }
+      const std::uint16_t* end_whole = codes::put_run(whole.data(), run.data(), run.size(), limit);
+      CHECK(end_whole - whole.data() == end_one - one_by_one.data());
+      CHECK(std::equal(one_by_one.data(), end_one, whole.data()));
+    }
+  }
   std::vector<std::uint32_t> iterated;
   for (const std::uint32_t j : codes::Range(stream.data(), out)) iterated.push_back(j);
   CHECK(iterated == expected);

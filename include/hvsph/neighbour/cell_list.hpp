@@ -267,10 +267,8 @@ class CellList {
           spill.resize(std::max<std::size_t>(spill.size() + spill.size() / 4, kept + most));
         }
         std::uint16_t* const out_begin = (spilling ? spill.data() : region) + kept;
-        std::uint16_t* out = out_begin;
-        for (std::size_t s = 0; s < count; ++s) {
-          out = neighbour_codes::put(out, found[s], s > 0 ? found[s - 1] : 0, s == 0, largest_difference);
-        }
+        const std::uint16_t* const out =
+            neighbour_codes::put_run(out_begin, found.data(), count, largest_difference);
         const auto written = static_cast<std::size_t>(out - out_begin);
         kept += written;
         block_entries += count;
@@ -326,8 +324,9 @@ class CellList {
   //! lists(i) = narrow(i) followed by every j with h_j > h_i that has i in narrow(j), in
   //! increasing j, merged into the same array in place. The j are split into contiguous blocks,
   //! one per thread; each block's entries of i are a run of their own (so a block codes them
-  //! without the others'), counted, then written into slots that follow the earlier blocks'
-  //! (per-block counts), so the lists are the serial transpose's for any thread count.
+  //! without the others': last_entry_ keeps the j each block gave i last), counted, then written
+  //! into slots that follow the earlier blocks' (per-block counts), so the lists are the serial
+  //! transpose's for any thread count.
   void merge_transpose(const std::vector<double>& h) {
     const std::size_t n = h.size();
     const std::size_t blocks = std::min<std::size_t>(n, static_cast<std::size_t>(detail::max_threads()));
@@ -342,28 +341,24 @@ class CellList {
     block_count_.assign(blocks * n, 0);  // block_count_[b n + i]: codes of i from block b
     last_entry_.assign(blocks * n, none);  // last_entry_[b n + i]: the last j block b gave i
     std::uint64_t total_entries = 0;
-    // Visits the transposed entries (i, j) of block b in increasing j, with the codes each takes.
-    const auto for_each_transposed = [&](std::size_t b, auto&& f) {
-      std::uint32_t* last = last_entry_.data() + b * n;
-      std::vector<std::uint32_t>& buffer = scratch_[b];
-      for (std::size_t j = n * b / blocks; j < n * (b + 1) / blocks; ++j) {
-        for (const std::uint32_t i : narrow_list(j, narrow_length_[j], buffer)) {
-          if (h[j] > h[i]) {
-            const auto jj = static_cast<std::uint32_t>(j);
-            f(i, jj, last[i]);
-            last[i] = jj;
-          }
-        }
-      }
-    };
     HVSPH_PRAGMA(omp parallel for schedule(static, 1) reduction(+ : total_entries))
     for (std::size_t b = 0; b < blocks; ++b) {
       std::uint32_t* count = block_count_.data() + b * n;
-      for_each_transposed(b, [&](std::uint32_t i, std::uint32_t j, std::uint32_t previous) {
-        count[i] += static_cast<std::uint32_t>(
-            neighbour_codes::size(j, previous, previous == none, largest_difference));
-        ++total_entries;
-      });
+      std::uint32_t* last = last_entry_.data() + b * n;
+      std::vector<std::uint32_t>& buffer = scratch_[b];
+      for (std::size_t j = n * b / blocks; j < n * (b + 1) / blocks; ++j) {
+        const auto jj = static_cast<std::uint32_t>(j);
+        for (const std::uint32_t i : narrow_list(j, narrow_length_[j], buffer)) {
+          // branch-free: about half the pairs of a real scene are transposed, at random
+          const bool transposed = h[j] > h[i];
+          const std::uint32_t previous = last[i];
+          const auto codes = static_cast<std::uint32_t>(
+              neighbour_codes::size(jj, previous, previous == none, largest_difference));
+          count[i] += transposed ? codes : 0;
+          last[i] = transposed ? jj : previous;
+          total_entries += static_cast<std::uint64_t>(transposed);
+        }
+      }
     }
     if (total_entries == 0) return;  // no pair of unequal h: the narrow lists are complete
     lists_.entries += total_entries;
@@ -399,11 +394,19 @@ class CellList {
     HVSPH_PRAGMA(omp parallel for schedule(static, 1))
     for (std::size_t b = 0; b < blocks; ++b) {
       std::uint32_t* slot = block_count_.data() + b * n;
-      for_each_transposed(b, [&](std::uint32_t i, std::uint32_t j, std::uint32_t previous) {
-        std::uint16_t* const out = lists_.codes.data() + lists_.offsets[i] + narrow_length_[i] + slot[i];
-        slot[i] += static_cast<std::uint32_t>(
-            neighbour_codes::put(out, j, previous, previous == none, largest_difference) - out);
-      });
+      std::uint32_t* last = last_entry_.data() + b * n;
+      std::vector<std::uint32_t>& buffer = scratch_[b];
+      for (std::size_t j = n * b / blocks; j < n * (b + 1) / blocks; ++j) {
+        const auto jj = static_cast<std::uint32_t>(j);
+        for (const std::uint32_t i : narrow_list(j, narrow_length_[j], buffer)) {
+          if (h[j] > h[i]) {
+            std::uint16_t* const out = lists_.codes.data() + lists_.offsets[i] + narrow_length_[i] + slot[i];
+            slot[i] += static_cast<std::uint32_t>(
+                neighbour_codes::put(out, jj, last[i], last[i] == none, largest_difference) - out);
+            last[i] = jj;
+          }
+        }
+      }
     }
   }
 

@@ -6,6 +6,10 @@
 #include <span>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace hvsph {
 
 //! Neighbour lists stored as 16-bit codes (CellList): about half the memory of 32-bit indices.
@@ -24,8 +28,8 @@ inline constexpr std::size_t escape_size = 3;  //!< codes of an escaped index
 
 //! Whether j follows `previous` in one code (|j - previous| ≤ limit, at most largest_difference).
 inline bool fits(std::uint32_t j, std::uint32_t previous, std::uint32_t limit) {
-  const std::uint32_t distance = j > previous ? j - previous : previous - j;
-  return distance <= limit && distance <= largest_difference;
+  const std::uint32_t most = limit < largest_difference ? limit : largest_difference;
+  return (j - previous) + most <= 2 * most;  // modulo 2^32: -most ≤ j - previous ≤ most
 }
 
 //! Codes index j takes after `previous` in a run (none when `first`).
@@ -47,18 +51,72 @@ inline std::uint16_t* put(std::uint16_t* out, std::uint32_t j, std::uint32_t pre
   return out + escape_size;
 }
 
+//! Appends the run of indices run[0 .. count) (room for escape_size · count codes): one loop
+//! without branches, which the compiler vectorises, when every difference fits in a code, else
+//! index by index. Returns the end.
+inline std::uint16_t* put_run(std::uint16_t* out, const std::uint32_t* run, std::size_t count,
+                              std::uint32_t limit) {
+  if (count == 0) return out;
+  out = put(out, run[0], 0, true, limit);
+  const std::uint32_t most = limit < largest_difference ? limit : largest_difference;
+  std::uint32_t all_fit = 1;
+  for (std::size_t s = 1; s < count; ++s) {
+    const std::uint32_t d = run[s] - run[s - 1];  // modulo 2^32
+    all_fit &= static_cast<std::uint32_t>(d + most <= 2 * most);  // |d| ≤ most, as fits()
+    out[s - 1] = static_cast<std::uint16_t>(d + bias);
+  }
+  if (all_fit != 0) return out + (count - 1);
+  for (std::size_t s = 1; s < count; ++s) out = put(out, run[s], run[s - 1], false, limit);
+  return out;
+}
+
 //! Whether none of the four 16-bit codes in `four` is an escape (a zero lane).
 inline bool no_escape(std::uint64_t four) {
   constexpr std::uint64_t ones = 0x0001'0001'0001'0001u, highs = 0x8000'8000'8000'8000u;
   return ((four - ones) & ~four & highs) == 0;
 }
 
+#if defined(__SSE2__)
+//! Decodes eight codes, none of them an escape, after index j into out[0 .. 8); returns the last.
+inline std::uint32_t decode_eight(const std::uint16_t* codes, std::uint32_t j, std::uint32_t* out) {
+  const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(codes));
+  // d = code - bias as an int16 (the sign bit flipped), sign-extended to int32
+  const __m128i d = _mm_xor_si128(c, _mm_set1_epi16(static_cast<short>(bias)));
+  __m128i low = _mm_srai_epi32(_mm_unpacklo_epi16(d, d), 16);
+  __m128i high = _mm_srai_epi32(_mm_unpackhi_epi16(d, d), 16);
+  // inclusive prefix sums of four lanes each, then j and the low half's total added
+  low = _mm_add_epi32(low, _mm_slli_si128(low, 4));
+  low = _mm_add_epi32(low, _mm_slli_si128(low, 8));
+  high = _mm_add_epi32(high, _mm_slli_si128(high, 4));
+  high = _mm_add_epi32(high, _mm_slli_si128(high, 8));
+  low = _mm_add_epi32(low, _mm_set1_epi32(static_cast<int>(j)));  // modulo 2^32, as unsigned
+  high = _mm_add_epi32(high, _mm_shuffle_epi32(low, 0xFF));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), low);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 4), high);
+  return static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_shuffle_epi32(high, 0xFF)));
+}
+
+//! Whether none of the eight codes at `codes` is an escape.
+inline bool no_escape_in_eight(const std::uint16_t* codes) {
+  const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(codes));
+  return _mm_movemask_epi8(_mm_cmpeq_epi16(c, _mm_setzero_si128())) == 0;
+}
+#endif
+
 //! Decodes the codes [begin, end) into out (room for end - begin indices); returns the end of
-//! what it wrote. Four codes at a time while none of them is an escape.
+//! what it wrote. Eight codes at a time (SSE2) or four (elsewhere) while none is an escape.
 inline std::uint32_t* decode(const std::uint16_t* begin, const std::uint16_t* end, std::uint32_t* out) {
   const std::uint16_t* next = begin;
   std::uint32_t j = 0;
   while (next != end) {
+#if defined(__SSE2__)
+    if (end - next >= 8 && no_escape_in_eight(next)) {
+      j = decode_eight(next, j, out);
+      out += 8;
+      next += 8;
+      continue;
+    }
+#endif
     if (end - next >= 4) {
       std::uint64_t four = 0;
       std::memcpy(&four, next, sizeof four);
