@@ -578,44 +578,44 @@ class Solver {
     rates_.resize(n);
     signal_.assign(n, 0.0);
     HVSPH_PRAGMA(omp parallel)
-    {
-    NeighbourBuffer buffer;
-    HVSPH_PRAGMA(omp for schedule(dynamic, 256))
-    for (std::size_t i = 0; i < n; ++i) {
-      const State a = load(i);
-      PairRate<D> sum;
-      double v_sig = a.c;
-      PairGeometry<D> g;
-      [[maybe_unused]] GeometricSum<D> hoop;
-      for (const std::uint32_t j : neighbours_of(i, buffer)) {
-        if (!geometry(i, j, g)) continue;
-        State b = load(j);
-        [[maybe_unused]] const double planar_mass = b.mass;
-        if constexpr (D::has_geometric_sources) {
-          // RZ: the symmetric pair mass in the sums, and its excess over the planar mass
-          b.mass = D::pair_mass(particles_.m[source_of(j)], pair_weight_[i], pair_weight_[j]);
-          D::add_to_hoop_sum(hoop, b.mass, planar_mass, b.rho, g.dwdr, g.e_ij);
+    {  // one decoding buffer per thread
+      NeighbourBuffer buffer;
+      HVSPH_PRAGMA(omp for schedule(dynamic, 256))
+      for (std::size_t i = 0; i < n; ++i) {
+        const State a = load(i);
+        PairRate<D> sum;
+        double v_sig = a.c;
+        PairGeometry<D> g;
+        [[maybe_unused]] GeometricSum<D> hoop;
+        for (const std::uint32_t j : neighbours_of(i, buffer)) {
+          if (!geometry(i, j, g)) continue;
+          State b = load(j);
+          [[maybe_unused]] const double planar_mass = b.mass;
+          if constexpr (D::has_geometric_sources) {
+            // RZ: the symmetric pair mass in the sums, and its excess over the planar mass
+            b.mass = D::pair_mass(particles_.m[source_of(j)], pair_weight_[i], pair_weight_[j]);
+            D::add_to_hoop_sum(hoop, b.mass, planar_mass, b.rho, g.dwdr, g.e_ij);
+          }
+          const PairRate<D> r = interaction_.rate(a, b, g);
+          if constexpr (D::has_geometric_sources) {
+            // continuity is the planar divergence: j's planar mass, not the symmetric pair mass
+            sum.drho += r.drho * (planar_mass / b.mass);
+          } else {
+            sum.drho += r.drho;
+          }
+          sum.dv += r.dv;
+          sum.de += r.de;
+          v_sig = std::max(v_sig, interaction_.signal_velocity(a, b, g));
         }
-        const PairRate<D> r = interaction_.rate(a, b, g);
+        // Hoop terms of axisymmetric geometry (physics reference §3); compiled out elsewhere.
         if constexpr (D::has_geometric_sources) {
-          // continuity is the planar divergence: j's planar mass, not the symmetric pair mass
-          sum.drho += r.drho * (planar_mass / b.mass);
-        } else {
-          sum.drho += r.drho;
+          D::add_geometric_sources(a, particles_.h[i], hoop, sum);
         }
-        sum.dv += r.dv;
-        sum.de += r.de;
-        v_sig = std::max(v_sig, interaction_.signal_velocity(a, b, g));
+        rates_.drho[i] = sum.drho;
+        rates_.dv[i] = sum.dv;
+        rates_.de[i] = sum.de;
+        signal_[i] = v_sig;
       }
-      // Hoop terms of axisymmetric geometry (physics reference §3); compiled out elsewhere.
-      if constexpr (D::has_geometric_sources) {
-        D::add_geometric_sources(a, particles_.h[i], hoop, sum);
-      }
-      rates_.drho[i] = sum.drho;
-      rates_.dv[i] = sum.dv;
-      rates_.de[i] = sum.de;
-      signal_[i] = v_sig;
-    }
     }
   }
 
@@ -627,37 +627,37 @@ class Solver {
     grad_p_.resize(n);
     grad_v_.resize(n);
     HVSPH_PRAGMA(omp parallel)
-    {
-    NeighbourBuffer buffer;
-    HVSPH_PRAGMA(omp for schedule(dynamic, 256))
-    for (std::size_t i = 0; i < n; ++i) {
-      Matrix m = Matrix::Zero();
-      Vector gp = Vector::Zero();
-      Matrix gv = Matrix::Zero();
-      PairGeometry<D> g;
-      for (const std::uint32_t j : neighbours_of(i, buffer)) {
-        if (!geometry(i, j, g)) continue;
-        const std::size_t k = source_of(j);
-        const double volume = D::volume(particles_.m[k], particles_.rho[k], particles_.x[k]);
-        const Vector v_j = neighbour_velocity(j);
-        const Vector grad_w = -g.dwdr * g.e_ij;  // ∇_i W_ij
-        m += (volume * g.r) * g.e_ij * grad_w.transpose();
-        gp += (volume * (pressure_[k] - pressure_[i])) * grad_w;
-        gv += volume * (v_j - particles_.v[i]) * grad_w.transpose();
+    {  // one decoding buffer per thread
+      NeighbourBuffer buffer;
+      HVSPH_PRAGMA(omp for schedule(dynamic, 256))
+      for (std::size_t i = 0; i < n; ++i) {
+        Matrix m = Matrix::Zero();
+        Vector gp = Vector::Zero();
+        Matrix gv = Matrix::Zero();
+        PairGeometry<D> g;
+        for (const std::uint32_t j : neighbours_of(i, buffer)) {
+          if (!geometry(i, j, g)) continue;
+          const std::size_t k = source_of(j);
+          const double volume = D::volume(particles_.m[k], particles_.rho[k], particles_.x[k]);
+          const Vector v_j = neighbour_velocity(j);
+          const Vector grad_w = -g.dwdr * g.e_ij;  // ∇_i W_ij
+          m += (volume * g.r) * g.e_ij * grad_w.transpose();
+          gp += (volume * (pressure_[k] - pressure_[i])) * grad_w;
+          gv += volume * (v_j - particles_.v[i]) * grad_w.transpose();
+        }
+        Matrix inverse = Matrix::Zero();
+        bool invertible = false;
+        if constexpr (D::dims == 1) {
+          invertible = std::abs(m(0, 0)) > 0.0;
+          if (invertible) inverse(0, 0) = 1.0 / m(0, 0);
+        } else {
+          double determinant = 0.0;
+          m.computeInverseAndDetWithCheck(inverse, determinant, invertible, 1e-12 * m.norm());
+        }
+        // Too few neighbours to fit a gradient: fall back to first order at this particle.
+        grad_p_[i] = invertible ? Vector(inverse.transpose() * gp) : Vector::Zero();
+        grad_v_[i] = invertible ? Matrix(gv * inverse) : Matrix::Zero();
       }
-      Matrix inverse = Matrix::Zero();
-      bool invertible = false;
-      if constexpr (D::dims == 1) {
-        invertible = std::abs(m(0, 0)) > 0.0;
-        if (invertible) inverse(0, 0) = 1.0 / m(0, 0);
-      } else {
-        double determinant = 0.0;
-        m.computeInverseAndDetWithCheck(inverse, determinant, invertible, 1e-12 * m.norm());
-      }
-      // Too few neighbours to fit a gradient: fall back to first order at this particle.
-      grad_p_[i] = invertible ? Vector(inverse.transpose() * gp) : Vector::Zero();
-      grad_v_[i] = invertible ? Matrix(gv * inverse) : Matrix::Zero();
-    }
     }
   }
 
