@@ -8,18 +8,13 @@
 #       DIR/last_good.vtu holds the last good state, no summary.json.
 # existing: a second run into the same directory without --overwrite exits 2 and leaves
 #       summary.json as it was.
-string(REPLACE "|" ";" args "${ARGS}")
+set(CHECK_NAME check_debris_cloud_cli)
+set(REQUIRED_VARS PROGRAM MODE DIR)
+include(${CMAKE_CURRENT_LIST_DIR}/cli_check_common.cmake)
 file(REMOVE_RECURSE "${DIR}")
-execute_process(COMMAND "${PROGRAM}" ${args} --quiet --output-dir "${DIR}"
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+run_program(--quiet --output-dir "${DIR}")
 if(MODE STREQUAL "bad")
-  if(NOT rc EQUAL 2)
-    message(FATAL_ERROR "expected exit 2, got ${rc}\n${out}\n${err}")
-  endif()
-  string(FIND "${err}" "${OPTION}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "the message does not name ${OPTION}: ${err}")
-  endif()
+  expect_refused()
   if(EXISTS "${DIR}/summary.json")
     message(FATAL_ERROR "a rejected run wrote ${DIR}/summary.json")
   endif()

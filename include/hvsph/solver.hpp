@@ -15,6 +15,7 @@
 
 #include "hvsph/analysis/conservation.hpp"
 #include "hvsph/concepts.hpp"
+#include "hvsph/detail/capacity.hpp"
 #include "hvsph/detail/checks.hpp"
 #include "hvsph/detail/openmp.hpp"
 #include "hvsph/fault.hpp"
@@ -237,7 +238,7 @@ class Solver {
   //! Bytes the solver keeps between steps: particle fields, rates, per-particle EOS and
   //! gradient arrays, the RK2 start state and the neighbour search (vector capacities).
   std::size_t memory_bytes() const {
-    const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    const auto bytes = [](const auto& v) { return detail::capacity_bytes(v); };
     const Particles<D>& p = particles_;
     std::size_t total = bytes(p.x) + bytes(p.v) + bytes(p.m) + bytes(p.rho) + bytes(p.e) +
                         bytes(p.h) + bytes(p.material) + bytes(p.held) + bytes(p.id);

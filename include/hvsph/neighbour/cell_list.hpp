@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hvsph/concepts.hpp"
+#include "hvsph/detail/capacity.hpp"
 #include "hvsph/detail/openmp.hpp"
 #include "hvsph/neighbour/neighbour_codes.hpp"
 
@@ -101,7 +102,7 @@ class CellList {
     }
     bin(x, h, support);
     gather_narrow(x, h, support);
-    if (!equal_h_) merge_transpose(h);  // with equal h the narrow lists are complete
+    merge_transpose(h);
     release_scratch();
   }
 
@@ -125,21 +126,18 @@ class CellList {
   std::size_t pair_count() const { return lists_.entries; }
   //! Bytes of the search's own arrays (capacity: what a run keeps between builds).
   std::size_t memory_bytes() const {
-    const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-    return bytes(lists_.offsets) + bytes(lists_.codes) + bytes(cell_of_) + bytes(cell_start_) +
-           bytes(order_) + D::dims * bytes(sorted_x_[0]) + bytes(sorted_h_) +
-           bytes(narrow_length_) + bytes(block_count_) + bytes(last_entry_) + scratch_bytes();
+    const auto bytes = [](const auto& v) { return detail::capacity_bytes(v); };
+    std::size_t total = bytes(lists_.offsets) + bytes(lists_.codes) + bytes(cell_of_) +
+                        bytes(cell_start_) + bytes(order_) + D::dims * bytes(sorted_x_[0]) +
+                        bytes(sorted_h_) + bytes(narrow_length_) + bytes(block_count_) +
+                        bytes(last_entry_);
+    for (const auto& b : buffers_) total += bytes(b);
+    for (const auto& r : scratch_) total += bytes(r);
+    return total;
   }
 
  private:
   using Coordinates = std::array<std::int64_t, D::dims>;
-
-  std::size_t scratch_bytes() const {
-    std::size_t bytes = 0;
-    for (const auto& b : buffers_) bytes += b.capacity() * sizeof(std::uint16_t);
-    for (const auto& r : scratch_) bytes += r.capacity() * sizeof(std::uint32_t);
-    return bytes;
-  }
 
   //! Particle j's narrow list (its first `length` codes), decoded into `buffer` (merge_transpose).
   std::span<const std::uint32_t> narrow_list(std::size_t j, std::uint64_t length,
@@ -155,9 +153,8 @@ class CellList {
     std::nth_element(sorted_h_.begin(), sorted_h_.begin() + static_cast<std::ptrdiff_t>(n / 2),
                      sorted_h_.end());
     cell_size_ = 0.5 * support * sorted_h_[n / 2];
-    const auto [h_min, h_max] = std::minmax_element(h.begin(), h.end());
-    equal_h_ = *h_min == *h_max;
-    if (!(cell_size_ > 0.0) || !std::isfinite(support * *h_max)) {
+    const double h_max = *std::max_element(h.begin(), h.end());
+    if (!(cell_size_ > 0.0) || !std::isfinite(support * h_max)) {
       throw std::invalid_argument("CellList::build: support * h must be finite and > 0");
     }
     lower_ = x[0];
@@ -329,6 +326,8 @@ class CellList {
   //! transpose's for any thread count.
   void merge_transpose(const std::vector<double>& h) {
     const std::size_t n = h.size();
+    const auto [h_min, h_max] = std::minmax_element(h.begin(), h.end());
+    if (*h_min == *h_max) return;  // no pair of unequal h: the narrow lists are complete
     const std::size_t blocks = std::min<std::size_t>(n, static_cast<std::size_t>(detail::max_threads()));
     const std::uint32_t largest_difference = largest_difference_;
     // narrow_length_[j]: j's narrow codes (the whole list, until the merge)
@@ -488,7 +487,6 @@ class CellList {
   std::vector<std::uint32_t> block_count_;  //!< per block and particle (merge_transpose)
   std::vector<std::uint32_t> last_entry_;   //!< per block and particle (merge_transpose)
   std::uint32_t largest_difference_ = neighbour_codes::largest_difference;
-  bool equal_h_ = false;  //!< every particle has the same h (no transposed entries)
   CodedNeighbourLists lists_;
 };
 

@@ -26,10 +26,13 @@ inline constexpr std::uint32_t bias = 0x8000;
 inline constexpr std::uint32_t largest_difference = bias - 1;  //!< the largest |d| a code holds
 inline constexpr std::size_t escape_size = 3;  //!< codes of an escaped index
 
-//! Whether j follows `previous` in one code (|j - previous| ≤ limit, at most largest_difference).
+//! Whether the difference d = j - previous (modulo 2^32) has |d| ≤ limit; `limit` is at most
+//! largest_difference in every function here (CellList checks its own).
+inline bool within(std::uint32_t d, std::uint32_t limit) { return d + limit <= 2 * limit; }
+
+//! Whether j follows `previous` in one code (|j - previous| ≤ limit).
 inline bool fits(std::uint32_t j, std::uint32_t previous, std::uint32_t limit) {
-  const std::uint32_t most = limit < largest_difference ? limit : largest_difference;
-  return (j - previous) + most <= 2 * most;  // modulo 2^32: -most ≤ j - previous ≤ most
+  return within(j - previous, limit);
 }
 
 //! Codes index j takes after `previous` in a run (none when `first`).
@@ -58,16 +61,24 @@ inline std::uint16_t* put_run(std::uint16_t* out, const std::uint32_t* run, std:
                               std::uint32_t limit) {
   if (count == 0) return out;
   out = put(out, run[0], 0, true, limit);
-  const std::uint32_t most = limit < largest_difference ? limit : largest_difference;
   std::uint32_t all_fit = 1;
   for (std::size_t s = 1; s < count; ++s) {
     const std::uint32_t d = run[s] - run[s - 1];  // modulo 2^32
-    all_fit &= static_cast<std::uint32_t>(d + most <= 2 * most);  // |d| ≤ most, as fits()
+    all_fit &= static_cast<std::uint32_t>(within(d, limit));
     out[s - 1] = static_cast<std::uint16_t>(d + bias);
   }
   if (all_fit != 0) return out + (count - 1);
   for (std::size_t s = 1; s < count; ++s) out = put(out, run[s], run[s - 1], false, limit);
   return out;
+}
+
+//! Decodes the one code (or escape) at `next`, the index after `previous`; advances `next`.
+inline std::uint32_t next_index(const std::uint16_t*& next, std::uint32_t previous) {
+  const std::uint32_t code = *next++;
+  if (code != escape) return previous + code - bias;  // modulo 2^32: previous + d
+  const std::uint32_t j = std::uint32_t{next[0]} | (std::uint32_t{next[1]} << 16);
+  next += 2;
+  return j;
 }
 
 //! Whether none of the four 16-bit codes in `four` is an escape (a zero lane).
@@ -135,13 +146,7 @@ inline std::uint32_t* decode(const std::uint16_t* begin, const std::uint16_t* en
         continue;
       }
     }
-    const std::uint32_t code = *next++;
-    if (code != escape) {
-      j += code - bias;
-    } else {
-      j = std::uint32_t{next[0]} | (std::uint32_t{next[1]} << 16);
-      next += 2;
-    }
+    j = next_index(next, j);
     *out++ = j;
   }
   return out;
@@ -175,13 +180,7 @@ class Iterator {
       done_ = true;
       return;
     }
-    const std::uint32_t code = *next_++;
-    if (code != escape) {
-      j_ += code - bias;
-    } else {
-      j_ = std::uint32_t{next_[0]} | (std::uint32_t{next_[1]} << 16);
-      next_ += 2;
-    }
+    j_ = next_index(next_, j_);
   }
 
   const std::uint16_t* next_ = nullptr;
