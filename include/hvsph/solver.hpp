@@ -265,9 +265,11 @@ class Solver {
     return rates_;
   }
 
-  //! The rates on the neighbour lists and smoothing lengths of the last evaluation (or of
-  //! construction): the EOS and pair passes alone, without the neighbour build. Valid only while
-  //! no particle has moved since; for benchmarks of the pair pass (bench/bench_pair_loops.cpp).
+  //! The rates on the neighbour lists and smoothing lengths of the last evaluate_rates(): the
+  //! EOS and pair passes alone, without the neighbour build. Valid only while no particle has
+  //! moved or been re-sorted since (so not straight after construction or a step, which move or
+  //! re-sort them after their last build); for benchmarks of the pair pass
+  //! (bench/bench_pair_loops.cpp, which calls evaluate_rates() first).
   const Rates<D>& evaluate_rates_on_last_neighbours() {
     compute_rates(false);
     return rates_;
