@@ -5,6 +5,8 @@
 //                       bounding box, the cell of every particle, the counting sort, the copy
 //                       of x and h in cell order), per particle.
 //   neighbour/build     CellList<Space>::build: binning + sort + the pair set (neighbour lists).
+//   neighbour/build_pairs_once  CellList<Space>::build_pairs_once: the same, each pair listed
+//                       once (the symmetric pass's lists); pairs_per_particle counts entries.
 //   neighbour/iterate   Σ_i Σ_{j ∈ neighbours(i)} j: walking the stored lists.
 //   neighbour/gather    Σ_i Σ_j |x_j - x_i|²: walking them and loading each neighbour's x.
 // Counters: time_per_particle (seconds; the console prints e.g. "52ns"), pairs_per_particle;
@@ -65,12 +67,14 @@ void binning(benchmark::State& state) {
   per_particle_counters(state, p.x.size());
 }
 
+template <bool pairs_once>
 void build(benchmark::State& state) {
   bench::set_threads(state, 1);
   const Points p = points(state);
   hvsph::CellList<Space> search;
   for (auto _ : state) {
-    search.build(p.x, p.h, support);
+    if constexpr (pairs_once) search.build_pairs_once(p.x, p.h, support);
+    else search.build(p.x, p.h, support);
     benchmark::DoNotOptimize(search.pair_count());
   }
   per_particle_counters(state, p.x.size());
@@ -131,6 +135,7 @@ void sweep(benchmark::internal::Benchmark* b) {
 // 10^6: every η for the binning (the goal: <= 60 ns/particle at 10^6), the goals' η = 1.2 and
 // 1.44 for the rest, whose set-up builds the lists (seconds at 10^6).
 BENCHMARK(binning)->Name("neighbour/binning")->Apply(sweep)->ArgsProduct({{1000000}, {100, 120, 144, 150}});
-BENCHMARK(build)->Name("neighbour/build")->Apply(sweep)->ArgsProduct({{1000000}, {120, 144}});
+BENCHMARK(build<false>)->Name("neighbour/build")->Apply(sweep)->ArgsProduct({{1000000}, {120, 144}});
+BENCHMARK(build<true>)->Name("neighbour/build_pairs_once")->Apply(sweep)->ArgsProduct({{1000000}, {120, 144}});
 BENCHMARK(iterate)->Name("neighbour/iterate")->Apply(sweep)->ArgsProduct({{1000000}, {120, 144}});
 BENCHMARK(gather)->Name("neighbour/gather")->Apply(sweep)->ArgsProduct({{1000000}, {120, 144}});

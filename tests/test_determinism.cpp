@@ -1,8 +1,8 @@
 // Determinism of the solver: the same run twice gives bit-identical particles, and so do one
 // and two OpenMP threads (every particle's sums are computed by one thread in a fixed neighbour
-// order, the neighbour lists are built thread-count independently, and the state check is a
-// min-reduction), for a 1D shock tube with Riemann2 and an RZ two-material impact, over several
-// re-sortings.
+// order, or in the symmetric pass in an order that the lists fix, the neighbour lists are built
+// thread-count independently, and the state check is a min-reduction), for a 1D shock tube with
+// Riemann2, an RZ two-material impact and a 3D gas cube, over several re-sortings.
 #include <doctest/doctest.h>
 
 #include <hvsph/detail/openmp.hpp>
@@ -19,6 +19,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <random>
 #include <vector>
 
 namespace {
@@ -89,6 +90,29 @@ Outcome<hvsph::Axisymmetric> impact_run() {
   return {solver.particles(), solver.time(), solver.steps()};
 }
 
+//! A 3D gas cube with random velocities and densities (unequal h: the symmetric pass's blocks in
+//! three colours), re-sorted every 4 steps.
+template <class I>
+Outcome<hvsph::Space> cube_run() {
+  using V = hvsph::Space::Vector;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int cells = 18;
+  const double dx = 1.0 / cells;
+  hvsph::Particles<hvsph::Space> p;
+  for (int k = 0; k < cells * cells * cells; ++k) {
+    const V x((k % cells + 0.5 + 0.2 * u(rng)) * dx, ((k / cells) % cells + 0.5 + 0.2 * u(rng)) * dx,
+              (k / (cells * cells) + 0.5 + 0.2 * u(rng)) * dx);
+    p.add(x, V(u(rng), u(rng), u(rng)), dx * dx * dx, 1.0 + 0.3 * u(rng), 2.0 + u(rng));
+  }
+  hvsph::SolverSettings settings;
+  settings.reorder_every = 4;
+  hvsph::Solver<hvsph::Space, hvsph::CubicBSpline, I, hvsph::IdealGas> solver(
+      std::move(p), {hvsph::IdealGas(1.4)}, I{}, settings);
+  for (int k = 0; k < 12; ++k) solver.step();
+  return {solver.particles(), solver.time(), solver.steps()};
+}
+
 //! Runs f with `threads` OpenMP threads (without OpenMP: as it is), restoring the setting.
 template <class F>
 auto with_threads([[maybe_unused]] int threads, F&& f) {
@@ -133,4 +157,13 @@ TEST_CASE("an RZ two-material impact is bit-reproducible, whatever the thread co
     check_deterministic(
         impact_run<hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>>);
   }
+}
+
+TEST_CASE("a 3D gas cube is bit-reproducible, whatever the thread count (symmetric pass)") {
+  SUBCASE("standard") {
+    check_deterministic(
+        cube_run<hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>>);
+  }
+  SUBCASE("riemann") { check_deterministic(cube_run<hvsph::Riemann>); }
+  SUBCASE("riemann2") { check_deterministic(cube_run<hvsph::Riemann2>); }
 }

@@ -2,7 +2,7 @@
 // sets on random, clustered and degenerate particle sets with spread smoothing lengths, in
 // 1, 2 and 3 dimensions; cell_order() is a permutation; the lists obey the contract of
 // concepts.hpp (no self, no duplicates, symmetric, exactly the pairs closer than
-// support·max(h_i, h_j)).
+// support·max(h_i, h_j)); build_pairs_once lists each of those pairs once, with its owner.
 #include <doctest/doctest.h>
 
 #include <hvsph/concepts.hpp>
@@ -165,6 +165,8 @@ std::vector<Cloud<D>> clouds(std::uint32_t seed) {
   return out;
 }
 
+constexpr std::uint32_t neighbour_codes_limit = hvsph::neighbour_codes::largest_difference;
+
 template <class D>
 void compare_with_brute_force(std::uint32_t seed) {
   const double support = 2.0;
@@ -231,6 +233,25 @@ void compare_with_brute_force(std::uint32_t seed) {
       }
       CHECK(differ == 0);
       CHECK(escaping.pair_count() == cells.pair_count());
+    }
+    // Each pair once (build_pairs_once): with the particle of the larger h, of equal h the
+    // smaller index; the same pairs otherwise, in a list that does not depend on the coding.
+    for (const std::uint32_t largest_difference : {neighbour_codes_limit, 3u}) {
+      CAPTURE(largest_difference);
+      hvsph::CellList<D> once(largest_difference);
+      once.build_pairs_once(c.x, c.h, support);
+      CHECK(once.pairs_once());
+      CHECK_FALSE(cells.pairs_once());
+      CHECK(2 * once.pair_count() == cells.pair_count());
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        std::vector<std::uint32_t> owned;
+        for (const std::uint32_t j : lists[i]) {
+          if (c.h[i] > c.h[j] || (c.h[i] == c.h[j] && i < j)) owned.push_back(j);
+        }
+        if (sorted_neighbours(once, i) != owned) ++differ;
+      }
+      CHECK(differ == 0);
     }
     // not vacuous: every set but these has pairs
     if (c.name != "one particle" && c.name != "lattice, h = 0.125000") CHECK(pairs > 0);
@@ -405,6 +426,13 @@ TEST_CASE("CellList: a reused search gives the same lists as a fresh one, for an
         const std::vector<std::uint32_t> list = listed_neighbours(reused, i);
         flat.insert(flat.end(), list.begin(), list.end());
         flat.push_back(std::numeric_limits<std::uint32_t>::max());  // list separator
+      }
+      // the same search, each pair once, between builds of both entries
+      reused.build_pairs_once(c.x, c.h, 2.0);
+      for (std::size_t i = 0; i < c.x.size(); ++i) {
+        const std::vector<std::uint32_t> list = listed_neighbours(reused, i);
+        flat.insert(flat.end(), list.begin(), list.end());
+        flat.push_back(std::numeric_limits<std::uint32_t>::max());
       }
       CHECK(mismatches == 0);
       if (threads == 1) reference.push_back(flat);

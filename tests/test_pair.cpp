@@ -1,5 +1,6 @@
 // Tests for the pair interactions (interaction/standard.hpp, interaction/riemann_contact.hpp):
-// pairwise conservation of momentum and total energy for every scheme, the acoustic contact
+// pairwise conservation of momentum and total energy for every scheme, both rates of a pair in
+// one evaluation (rates_of_pair) against two calls of rate(), the acoustic contact
 // solution (seed eqs. 7-8), van Leer's limiter, the Monaghan viscosity and the artificial
 // conductivity.
 #include <doctest/doctest.h>
@@ -146,6 +147,56 @@ TEST_CASE_TEMPLATE("pair conserves momentum and total energy to round-off", I, S
     const double scale = std::abs(ka) + std::abs(kb) + std::abs(ia) + std::abs(ib);
     CHECK(scale > 0.0);
     CHECK(std::abs(ka + kb + ia + ib) <= 1e-13 * scale);
+  }
+}
+
+//! An interaction with `rate` only: rates_of_pair falls back on two calls.
+struct RateOnly {
+  static constexpr bool needs_gradients = false;
+  template <class D>
+  using State = hvsph::PairState<D>;
+  StandardAVC inner{};
+  template <class D>
+  PairRate<D> rate(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
+    return inner.rate(i, j, g);
+  }
+  template <class D>
+  double signal_velocity(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
+    return inner.signal_velocity(i, j, g);
+  }
+};
+static_assert(hvsph::PairInteraction<RateOnly, Line>);
+
+//! |a - b| within `relative` of the larger magnitude (or both zero).
+bool close(double a, double b, double relative) {
+  return std::abs(a - b) <= relative * std::max(std::abs(a), std::abs(b));
+}
+
+TEST_CASE_TEMPLATE("rates_of_pair: both rates of one evaluation are rate(i, j) and rate(j, i)", I,
+                   StandardAVC, StandardBare, StandardAV, Standard<NoViscosity, ArtificialConductivity>,
+                   Riemann, Riemann2, hvsph::RiemannKinematic, hvsph::RiemannNoCohesion,
+                   hvsph::Riemann2NoCohesion, RateOnly) {
+  const I interaction{};
+  int k = 0;
+  for (const auto& [a, b] : sample_pairs()) {
+    CAPTURE(k++);
+    const StateOf<I> sa = state_of<I>(a), sb = state_of<I>(b);
+    const PairGeometry<Line> gab = geometry(sa.x, a.h, sb.x, b.h);
+    const hvsph::PairRates<Line> both = hvsph::rates_of_pair(interaction, sa, sb, gab);
+    const PairRates<I> apart = rates_of(interaction, a, b);
+    if constexpr (std::is_same_v<I, RateOnly>) {  // the fallback is the two calls themselves
+      CHECK(both.i.dv[0] == apart.ij.dv[0]);
+      CHECK(both.j.dv[0] == apart.ji.dv[0]);
+      CHECK(both.j.de == apart.ji.de);
+      CHECK(both.j.drho == apart.ji.drho);
+    }
+    // the same arithmetic in another order: a few ulps
+    for (const auto& [one, other] : {std::pair{both.i, apart.ij}, std::pair{both.j, apart.ji}}) {
+      CHECK(close(one.drho, other.drho, 1e-13));
+      CHECK(close(one.dv[0], other.dv[0], 1e-13));
+      CHECK(close(one.de, other.de, 1e-13));
+    }
+    CHECK(std::abs(both.j.dv[0]) > 0.0);  // not vacuous
   }
 }
 

@@ -252,7 +252,10 @@ class Solver {
   }
 
   //! Directed neighbour pairs (i, j) of the last rate evaluation.
-  std::size_t pair_count() const { return search_.pair_count(); }
+  std::size_t pair_count() const {
+    if constexpr (pairs_once) return 2 * search_.pair_count();
+    else return search_.pair_count();
+  }
 
   //! Pressure of particle i from its material's EOS.
   double pressure(std::size_t i) const { return eos_state(i).pressure; }
@@ -392,6 +395,8 @@ class Solver {
     if constexpr (D::has_axis) {
       build_axis_ghosts();
       search_.build(search_x_, search_h_, K::support);
+    } else if constexpr (pairs_once) {
+      search_.build_pairs_once(particles_.x, particles_.h, K::support);
     } else {
       search_.build(particles_.x, particles_.h, K::support);
     }
@@ -579,6 +584,124 @@ class Solver {
     }
     if constexpr (I::needs_gradients) compute_gradients();
     rates_.resize(n);
+    if constexpr (symmetric_pass) {
+      accumulate_each_pair_once();
+    } else {
+      accumulate_per_particle();
+    }
+  }
+
+  //! Whether the rates come from one evaluation per pair for both particles (Cartesian
+  //! geometry); RZ gathers per particle, since its axis ghosts and hoop sums belong to one side.
+  static constexpr bool symmetric_pass = !D::has_axis && !D::has_geometric_sources;
+  //! Whether the search lists each pair once (CellList::build_pairs_once), for the symmetric
+  //! pass; the gradient pass of second-order interactions gathers, so it keeps both entries.
+  static constexpr bool pairs_once =
+      symmetric_pass && !I::needs_gradients &&
+      requires(S& s, const std::vector<Vector>& x, const std::vector<double>& h) {
+        s.build_pairs_once(x, h, 1.0);
+      };
+
+  //! The pairs the symmetric pass evaluates at i, in `buffer`: i's list when the search lists
+  //! each pair once, else its neighbours j > i (the lists are symmetric).
+  std::span<const std::uint32_t> owned_neighbours_of(std::size_t i, NeighbourBuffer& buffer) const {
+    if constexpr (pairs_once) {
+      return search_.neighbours(i).decode_into(buffer);
+    } else if constexpr (requires { search_.neighbours(i).decode_into(buffer); }) {
+      std::size_t kept = 0;
+      // in place, branch-free (later and earlier neighbours alternate): kept ≤ the read position
+      for (const std::uint32_t j : search_.neighbours(i).decode_into(buffer)) {
+        buffer[kept] = j;
+        kept += j > i;
+      }
+      return {buffer.data(), kept};
+    } else {
+      buffer.clear();
+      for (const std::uint32_t j : search_.neighbours(i)) {
+        if (j > i) buffer.push_back(j);
+      }
+      return {buffer.data(), buffer.size()};
+    }
+  }
+
+  //! Splits the particles, in memory order, into blocks of equal size at least the largest
+  //! |j - i| of the pairs the symmetric pass evaluates at i: a block then writes to itself and
+  //! its two neighbours only (to the next one only when every j > i), and the blocks of one
+  //! colour (index modulo 3, or 2) write to disjoint particles and run in parallel. Each particle
+  //! receives its pairs in an order fixed by the lists alone: the same bits for any number of
+  //! threads.
+  void update_pass_blocks() {
+    const std::size_t n = particles_.size();
+    std::size_t forward = 0, backward = 0;  // largest j - i and i - j
+    HVSPH_PRAGMA(omp parallel reduction(max : forward, backward))
+    {
+      NeighbourBuffer buffer;
+      HVSPH_PRAGMA(omp for schedule(static))
+      for (std::size_t i = 0; i < n; ++i) {
+        for (const std::uint32_t j : owned_neighbours_of(i, buffer)) {
+          forward = std::max<std::size_t>(forward, j > i ? j - i : 0);
+          backward = std::max<std::size_t>(backward, j < i ? i - j : 0);
+        }
+      }
+    }
+    constexpr std::size_t chunk = 64;  // the smallest block
+    pass_block_size_ = std::max({forward, backward, chunk});
+    pass_colours_ = backward > 0 ? 3 : 2;
+  }
+
+  //! The pair pass of symmetric_pass: each pair evaluated once, by rates_of_pair(), its two
+  //! rates added to both particles: momentum is exchanged pair by pair, so it is conserved to
+  //! round-off, and the pass does half the pair arithmetic of a gather.
+  void accumulate_each_pair_once() {
+    const std::size_t n = particles_.size();
+    update_pass_blocks();
+    signal_.assign(sound_speed_.begin(), sound_speed_.end());
+    const std::size_t size = pass_block_size_, colours = pass_colours_;
+    const std::size_t blocks = (n + size - 1) / size;
+    HVSPH_PRAGMA(omp parallel)
+    {  // one decoding buffer per thread
+      NeighbourBuffer buffer;
+      for (std::size_t colour = 0; colour < colours; ++colour) {
+        HVSPH_PRAGMA(omp for schedule(dynamic, 1))
+        for (std::size_t k = 0; k < (blocks + colours - 1 - colour) / colours; ++k) {
+          const std::size_t b = colours * k + colour;
+          for (std::size_t i = b * size; i < std::min(n, (b + 1) * size); ++i) {
+            accumulate_pairs_of(i, buffer);
+          }
+        }  // the implied barrier: one colour after the other
+      }
+    }
+  }
+
+  //! Adds the pairs i owns (owned_neighbours_of) to the rates and signal velocities of i and j.
+  void accumulate_pairs_of(std::size_t i, NeighbourBuffer& buffer) {
+    const State a = load(i);
+    PairRate<D> sum;
+    double v_sig = 0.0;
+    PairGeometry<D> g;
+    for (const std::uint32_t j : owned_neighbours_of(i, buffer)) {
+      if (!geometry(i, j, g)) continue;
+      const State b = load(j);
+      const PairRates<D> r = rates_of_pair(interaction_, a, b, g);
+      sum.drho += r.i.drho;
+      sum.dv += r.i.dv;
+      sum.de += r.i.de;
+      rates_.drho[j] += r.j.drho;
+      rates_.dv[j] += r.j.dv;
+      rates_.de[j] += r.j.de;
+      const double pair_signal = interaction_.signal_velocity(a, b, g);  // symmetric in the pair
+      v_sig = std::max(v_sig, pair_signal);
+      signal_[j] = std::max(signal_[j], pair_signal);
+    }
+    rates_.drho[i] += sum.drho;
+    rates_.dv[i] += sum.dv;
+    rates_.de[i] += sum.de;
+    signal_[i] = std::max(signal_[i], v_sig);
+  }
+
+  //! The pair pass of RZ: each particle sums over all its neighbours (and axis ghosts).
+  void accumulate_per_particle() {
+    const std::size_t n = particles_.size();
     signal_.assign(n, 0.0);
     HVSPH_PRAGMA(omp parallel)
     {  // one decoding buffer per thread
@@ -897,6 +1020,8 @@ class Solver {
   std::vector<Vector> x0_, v0_;
   std::vector<double> rho0_, e0_;
   std::vector<std::uint32_t> ghost_of_;  //!< axis ghosts: their source particles
+  std::size_t pass_block_size_ = 0;  //!< symmetric pass: particles a block (update_pass_blocks)
+  std::size_t pass_colours_ = 2;     //!< symmetric pass: colours of blocks
   std::vector<Vector> search_x_;         //!< particles then axis ghosts (geometries with an axis)
   std::vector<double> search_h_;
   double first_dt_ = 0.0;        //!< stable time step of the first step (min_dt_fraction)

@@ -45,9 +45,18 @@ struct PairRate {
   double de = 0.0;
 };
 
+//! What one evaluation of the pair (i, j) gives both particles: `i` from j and `j` from i.
+template <Dimension D>
+struct PairRates {
+  PairRate<D> i;
+  PairRate<D> j;
+};
+
 //! A pair interaction: `I::needs_gradients` (bool), `using State = PairState or
 //! PairStateWithGradients`, `rate(i, j, g)` → PairRate for i, and `signal_velocity(i, j, g)`
-//! for the CFL limit.
+//! for the CFL limit, which must be symmetric in the pair (the solver's symmetric pass applies
+//! one value to both particles). Optional: `pair_rates(i, j, g)` → PairRates, both rates in one
+//! evaluation (rates_of_pair() falls back on two calls of `rate`).
 template <class I, class D>
 concept PairInteraction =
     Dimension<D> && requires(const I& interaction, const typename I::template State<D>& a,
@@ -56,6 +65,25 @@ concept PairInteraction =
       { interaction.rate(a, a, g) } -> std::same_as<PairRate<D>>;
       { interaction.signal_velocity(a, a, g) } -> std::convertible_to<double>;
     };
+
+//! The geometry of the pair (i, j) as j sees it: e_ji = -e_ij; r, dW/dr and h_ij are symmetric.
+template <Dimension D>
+PairGeometry<D> reversed(PairGeometry<D> g) {
+  g.e_ij = -g.e_ij;
+  return g;
+}
+
+//! Both rates of the pair (i, j): the interaction's `pair_rates`, which shares the terms the two
+//! have in common, where it has one, else `rate(i, j, g)` and `rate(j, i, reversed(g))`.
+template <class I, Dimension D, class State>
+PairRates<D> rates_of_pair(const I& interaction, const State& i, const State& j,
+                           const PairGeometry<D>& g) {
+  if constexpr (requires { interaction.pair_rates(i, j, g); }) {
+    return interaction.pair_rates(i, j, g);
+  } else {
+    return {interaction.rate(i, j, g), interaction.rate(j, i, reversed(g))};
+  }
+}
 
 //! Velocity of i along the pair axis, U_i = v_i·e_ij (seed §3).
 template <Dimension D>

@@ -106,21 +106,35 @@ struct RiemannContact {
   //! Contribution of j to the rates of i (seed eqs. 11-13, with W'_ij/h = dW/dr).
   template <Dimension D>
   PairRate<D> rate(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
+    return pair_rates(i, j, g).i;  // the compiler drops j's half
+  }
+
+  //! Both rates of the pair from one contact solution: seen from j the axis turns round, so p* is
+  //! the same and U* changes sign (acoustic_contact with the sides swapped).
+  template <Dimension D>
+  PairRates<D> pair_rates(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
     ContactSolution s = contact<D>(i, j, g);
     if constexpr (ContactPressure::bounded) s.p_star = std::max(s.p_star, std::min(i.p, j.p));
-    const double u_i = axial_velocity(i, g);
-    const double closing = u_i - s.u_star;
+    const double u_i = axial_velocity(i, g), u_j = axial_velocity(j, g);
+    const double closing_i = u_i - s.u_star;  // U_i - U*
+    const double closing_j = s.u_star - u_j;  // U_j - U* on j's axis e_ji = -e_ij
     // 1/ρ_i is the same for all of i's pairs (hoisted out of the pair loop), 1/ρ_j one division
     const double inverse_rho_i = 1.0 / i.rho, inverse_rho_j = 1.0 / j.rho;
-    const double pressure_factor = 2.0 * j.mass * s.p_star * (inverse_rho_i * inverse_rho_j) * g.dwdr;
-    PairRate<D> out;
-    if constexpr (Continuity::kinematic) {
-      out.drho = -i.rho * j.mass * inverse_rho_j * (u_i - axial_velocity(j, g)) * g.dwdr;  // seed eq. (4)
-    } else {
-      out.drho = -2.0 * i.rho * j.mass * inverse_rho_j * closing * g.dwdr;  // seed eq. (11)
+    // 2 p*/(ρ_i ρ_j) W'/h, per unit mass of the other particle
+    const double pressure_factor = 2.0 * s.p_star * (inverse_rho_i * inverse_rho_j) * g.dwdr;
+    PairRates<D> out;
+    if constexpr (Continuity::kinematic) {  // seed eq. (4)
+      const double v_dot_grad = -(u_i - u_j) * g.dwdr;
+      out.i.drho = i.rho * j.mass * inverse_rho_j * v_dot_grad;
+      out.j.drho = j.rho * i.mass * inverse_rho_i * v_dot_grad;
+    } else {  // seed eq. (11)
+      out.i.drho = -2.0 * i.rho * j.mass * inverse_rho_j * closing_i * g.dwdr;
+      out.j.drho = -2.0 * j.rho * i.mass * inverse_rho_i * closing_j * g.dwdr;
     }
-    out.dv = pressure_factor * g.e_ij;                               // seed eq. (12)
-    out.de = -pressure_factor * closing;                             // seed eq. (13)
+    out.i.dv = (j.mass * pressure_factor) * g.e_ij;   // seed eq. (12)
+    out.j.dv = -(i.mass * pressure_factor) * g.e_ij;
+    out.i.de = -j.mass * pressure_factor * closing_i;  // seed eq. (13)
+    out.j.de = -i.mass * pressure_factor * closing_j;
     return out;
   }
 

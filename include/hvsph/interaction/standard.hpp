@@ -29,7 +29,7 @@ struct MonaghanViscosity {
   double pi(const PairState<D>& i, const PairState<D>& j, const PairGeometry<D>& g) const {
     // v_ij·x_ij = -r (U_i - U_j) with x_ij = x_i - x_j = -r e_ij
     const double vx = -g.r * (axial_velocity(i, g) - axial_velocity(j, g));
-    if (vx >= 0.0) return 0.0;
+    if (vx >= 0.0 || (alpha == 0.0 && beta == 0.0)) return 0.0;  // receding, or switched off
     const double mu = g.h_ij * vx / (g.r * g.r + epsilon * g.h_ij * g.h_ij);
     // 1/ρ̄ = 2/(ρ_i + ρ_j): one division
     return (-alpha * 0.5 * (i.c + j.c) * mu + beta * mu * mu) * (2.0 / (i.rho + j.rho));
@@ -58,19 +58,31 @@ struct ArtificialConductivity {
                     "alpha_u", ">= 0", alpha_u);
   }
 
+  //! Price (2008) eq. 28 per unit neighbour mass: j adds m_j × this to de_i/dt, and i adds
+  //! -m_i × this to de_j/dt (the flux is antisymmetric in the pair).
+  template <Dimension D>
+  double exchange(const PairState<D>& i, const PairState<D>& j, const PairGeometry<D>& g) const {
+    if (alpha_u == 0.0) return 0.0;  // switched off at run time: a branch that never changes
+    const double inverse_rho_bar = 2.0 / (i.rho + j.rho);  // one division for both uses
+    const double v_sig = std::sqrt(std::abs(i.p - j.p) * inverse_rho_bar);
+    return alpha_u * v_sig * (i.e - j.e) * inverse_rho_bar * g.dwdr;
+  }
+
   //! Contribution of j to de_i/dt (Price 2008 eq. 28).
   template <Dimension D>
   double energy_rate(const PairState<D>& i, const PairState<D>& j,
                      const PairGeometry<D>& g) const {
-    const double inverse_rho_bar = 2.0 / (i.rho + j.rho);  // one division for both uses
-    const double v_sig = std::sqrt(std::abs(i.p - j.p) * inverse_rho_bar);
-    return j.mass * alpha_u * v_sig * (i.e - j.e) * inverse_rho_bar * g.dwdr;
+    return j.mass * exchange(i, j, g);
   }
 };
 
 //! No artificial heat flux: the term is compiled out.
 struct NoHeatFlux {
   static constexpr bool enabled = false;
+  template <Dimension D>
+  double exchange(const PairState<D>&, const PairState<D>&, const PairGeometry<D>&) const {
+    return 0.0;
+  }
   template <Dimension D>
   double energy_rate(const PairState<D>&, const PairState<D>&, const PairGeometry<D>&) const {
     return 0.0;
@@ -91,20 +103,37 @@ struct Standard {
   //! Contribution of j to the rates of i.
   template <Dimension D>
   PairRate<D> rate(const PairState<D>& i, const PairState<D>& j, const PairGeometry<D>& g) const {
-    PairRate<D> out;
-    // ∇_i W_ij = dW/dr (x_i - x_j)/r = -dW/dr e_ij; (v_i - v_j)·∇_i W_ij = -dW/dr (U_i - U_j)
+    return pair_rates(i, j, g).i;  // the compiler drops j's half
+  }
+
+  //! Both rates of the pair in one evaluation: the pressure term, Π_ij = Π_ji and the heat flux
+  //! are the pair's, each particle weights them with the other's mass.
+  template <Dimension D>
+  PairRates<D> pair_rates(const PairState<D>& i, const PairState<D>& j,
+                          const PairGeometry<D>& g) const {
+    // ∇_i W_ij = dW/dr (x_i - x_j)/r = -dW/dr e_ij; (v_i - v_j)·∇_i W_ij = -dW/dr (U_i - U_j),
+    // the same seen from j (both factors change sign)
     const double v_dot_grad = -g.dwdr * (axial_velocity(i, g) - axial_velocity(j, g));
     // 1/ρ_i is the same for all of i's pairs (hoisted out of the pair loop), 1/ρ_j one division
     const double inverse_rho_i = 1.0 / i.rho, inverse_rho_j = 1.0 / j.rho;
     double pressure_term = (i.p + j.p) * (inverse_rho_i * inverse_rho_j);
     if constexpr (Viscosity::enabled) pressure_term += viscosity.pi(i, j, g);
-    // seed eq. (4), read as m_j ρ_i/ρ_j (physics reference §1)
-    out.drho = j.mass * i.rho * inverse_rho_j * v_dot_grad;
     // seed eq. (5) with Π_ij: dv_i/dt = -Σ m_j ((p_i + p_j)/(ρ_i ρ_j) + Π_ij) ∇_i W_ij
-    out.dv = (j.mass * pressure_term * g.dwdr) * g.e_ij;
-    // seed eq. (6) with Π_ij/2
-    out.de = 0.5 * j.mass * pressure_term * v_dot_grad;
-    if constexpr (HeatFlux::enabled) out.de += heat_flux.energy_rate(i, j, g);
+    const typename D::Vector force = (pressure_term * g.dwdr) * g.e_ij;  // per unit mass of j
+    const double work = 0.5 * pressure_term * v_dot_grad;                // seed eq. (6), Π_ij/2
+    PairRates<D> out;
+    // seed eq. (4), read as m_j ρ_i/ρ_j (physics reference §1)
+    out.i.drho = j.mass * i.rho * inverse_rho_j * v_dot_grad;
+    out.j.drho = i.mass * j.rho * inverse_rho_i * v_dot_grad;
+    out.i.dv = j.mass * force;
+    out.j.dv = -i.mass * force;
+    out.i.de = j.mass * work;
+    out.j.de = i.mass * work;
+    if constexpr (HeatFlux::enabled) {
+      const double flux = heat_flux.exchange(i, j, g);
+      out.i.de += j.mass * flux;
+      out.j.de -= i.mass * flux;
+    }
     return out;
   }
 

@@ -68,6 +68,8 @@ void fill_neighbour_lists(NeighbourLists& lists, const std::vector<Vector>& x,
 //! neighbours are also neighbours in memory. Each particle i scans the cells within support·h_i
 //! for the j with h_j ≤ h_i; the pairs where j has the larger h are the transpose of those lists.
 //! So a particle of large h costs a wide scan, but it never widens the scan of the others.
+//! build_pairs_once() keeps each pair with the particle whose scan found it (of equal h, the
+//! smaller index) and skips the transpose: the lists of a pass that evaluates each pair once.
 //!
 //! Cost: one pass over the candidates (each thread appends to its own buffer, and the buffers
 //! are joined in particle order, so the lists do not depend on the thread count); the candidates
@@ -92,19 +94,21 @@ class CellList {
     }
   }
 
-  //! Finds every pair closer than support·max(h_i, h_j).
+  //! Finds every pair closer than support·max(h_i, h_j), listed with both particles.
   void build(const std::vector<Vector>& x, const std::vector<double>& h, double support) {
-    const std::size_t n = x.size();
-    order_.resize(n);
-    if (n == 0) {
-      lists_ = CodedNeighbourLists{};
-      return;
-    }
-    bin(x, h, support);
-    gather_narrow(x, h, support);
-    merge_transpose(h);
-    release_scratch();
+    build(x, h, support, false);
   }
+
+  //! The same pairs, each listed once: with the particle of the larger h (of equal h, the
+  //! smaller index), the one whose own scan finds it. For a pass that evaluates each pair once
+  //! for both particles (Solver's symmetric pass): half the codes, and no transpose.
+  void build_pairs_once(const std::vector<Vector>& x, const std::vector<double>& h,
+                        double support) {
+    build(x, h, support, true);
+  }
+
+  //! Whether the last build listed each pair once (build_pairs_once) rather than twice.
+  bool pairs_once() const { return pairs_once_; }
 
   //! Only the first part of build(): the cells and the counting sort of the particles into
   //! them (cell_order() valid; neighbours() empty until the next build).
@@ -122,7 +126,7 @@ class CellList {
   neighbour_codes::Range neighbours(std::size_t i) const { return lists_.of(i); }
   //! Particle indices in cell order (valid after build).
   std::span<const std::uint32_t> cell_order() const { return order_; }
-  //! Total number of directed neighbour pairs.
+  //! Number of list entries: directed neighbour pairs (after build_pairs_once, pairs).
   std::size_t pair_count() const { return lists_.entries; }
   //! Bytes of the search's own arrays (capacity: what a run keeps between builds).
   std::size_t memory_bytes() const {
@@ -138,6 +142,25 @@ class CellList {
 
  private:
   using Coordinates = std::array<std::int64_t, D::dims>;
+
+  void build(const std::vector<Vector>& x, const std::vector<double>& h, double support,
+             bool pairs_once) {
+    const std::size_t n = x.size();
+    order_.resize(n);
+    pairs_once_ = pairs_once;
+    if (n == 0) {
+      lists_ = CodedNeighbourLists{};
+      return;
+    }
+    bin(x, h, support);
+    if (pairs_once) {
+      gather_narrow<true>(x, h, support);
+    } else {
+      gather_narrow<false>(x, h, support);
+      merge_transpose(h);
+    }
+    release_scratch();
+  }
 
   //! Particle j's narrow list (its first `length` codes), decoded into `buffer` (merge_transpose).
   std::span<const std::uint32_t> narrow_list(std::size_t j, std::uint64_t length,
@@ -195,12 +218,13 @@ class CellList {
     }
   }
 
-  //! Narrow lists: for each i the j with h_j ≤ h_i within support·h_i, in one pass over the
-  //! candidates, in cell order and coded as one run. Each thread takes a contiguous block of
+  //! Narrow lists: for each i the j with h_j ≤ h_i within support·h_i (for pairs_once, of
+  //! equal h only the j > i), in one pass over the candidates, in cell order and coded as one run. Each thread takes a contiguous block of
   //! particles and writes into its own region of the code array, sized from the same block's
   //! codes in the last build (+1/16); the regions are then closed up in block order, so the lists
   //! do not depend on the thread count and need no second array. A block that outgrows its
   //! region continues in a spill buffer.
+  template <bool pairs_once>
   void gather_narrow(const std::vector<Vector>& x, const std::vector<double>& h, double support) {
     const std::size_t n = x.size();
     lists_.offsets.resize(n + 1);
@@ -250,8 +274,15 @@ class CellList {
               r2 += delta * delta;
             }
             found[count] = order[k];
-            count += static_cast<std::size_t>(sorted_h[k] <= hi) &
-                     static_cast<std::size_t>(r2 < reach2) & static_cast<std::size_t>(order[k] != i);
+            if constexpr (pairs_once) {  // i lists (i, j) if h_j < h_i, or h_j = h_i and j > i
+              count += (static_cast<std::size_t>(sorted_h[k] < hi) |
+                        (static_cast<std::size_t>(sorted_h[k] == hi) &
+                         static_cast<std::size_t>(order[k] > i))) &
+                       static_cast<std::size_t>(r2 < reach2);
+            } else {
+              count += static_cast<std::size_t>(sorted_h[k] <= hi) &
+                       static_cast<std::size_t>(r2 < reach2) & static_cast<std::size_t>(order[k] != i);
+            }
           }
         });
         const std::size_t most = neighbour_codes::escape_size * count;
@@ -487,6 +518,7 @@ class CellList {
   std::vector<std::uint32_t> block_count_;  //!< per block and particle (merge_transpose)
   std::vector<std::uint32_t> last_entry_;   //!< per block and particle (merge_transpose)
   std::uint32_t largest_difference_ = neighbour_codes::largest_difference;
+  bool pairs_once_ = false;
   CodedNeighbourLists lists_;
 };
 

@@ -1,0 +1,165 @@
+// The symmetric pair pass (Solver, Cartesian geometry): each pair evaluated once for both
+// particles gives the rates of a per-particle gather over all neighbours, computed here
+// independently (brute-force neighbours, interaction.rate() per directed pair), for every scheme
+// without gradients, with CellList (each pair listed once) and with BruteForceSearch (both
+// entries, the later ones taken); Riemann2 (both entries, gradients) agrees between the two
+// searches. Momentum is exchanged pair by pair, so Σ m dv/dt vanishes to round-off.
+#include <doctest/doctest.h>
+
+#include <hvsph/hvsph.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace {
+
+using StandardAVC = hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>;
+using StandardAV = hvsph::Standard<hvsph::MonaghanViscosity, hvsph::NoHeatFlux>;
+using StandardBare = hvsph::Standard<hvsph::NoViscosity, hvsph::NoHeatFlux>;
+
+//! A jittered lattice of side `cells` with random velocities, densities and energies: unequal h,
+//! so the pairs are listed with either particle.
+template <class D>
+hvsph::Particles<D> lattice(int cells, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double dx = 1.0 / cells;
+  hvsph::Particles<D> p;
+  int total = 1;
+  for (int d = 0; d < D::dims; ++d) total *= cells;
+  for (int k = 0; k < total; ++k) {
+    typename D::Vector x, v;
+    int rest = k;
+    for (int d = 0; d < D::dims; ++d) {
+      x[d] = (rest % cells + 0.5 + 0.25 * u(rng)) * dx;
+      v[d] = 0.5 * u(rng);
+      rest /= cells;
+    }
+    p.add(x, v, std::pow(dx, D::dims), 1.0 + 0.3 * u(rng), 2.0 + u(rng));
+  }
+  return p;
+}
+
+struct Mismatch {
+  double worst = 0.0;  //!< largest |solver - gather| / scale over particles and components
+  std::size_t pairs = 0;
+};
+
+//! The solver's rates against Σ_j interaction.rate(i, j) over every j within support·max(h_i, h_j).
+template <class D, class I, class S>
+Mismatch against_gather(S& solver) {
+  using State = hvsph::PairState<D>;
+  const auto& rates = solver.evaluate_rates();
+  const auto& p = solver.particles();
+  const I& interaction = solver.interaction();
+  const std::size_t n = p.size();
+  const auto state = [&](std::size_t k) {
+    State s;
+    s.x = p.x[k];
+    s.v = p.v[k];
+    s.mass = p.m[k];
+    s.rho = p.rho[k];
+    s.e = p.e[k];
+    s.p = solver.pressure(k);
+    s.c = solver.sound_speed(k);
+    return s;
+  };
+  Mismatch out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const State a = state(i);
+    hvsph::PairRate<D> sum, scale;
+    double scale_v = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const typename D::Vector dx = p.x[j] - p.x[i];
+      const double r = dx.norm();
+      if (j == i || !(r > 0.0) || r >= hvsph::CubicBSpline::support * std::max(p.h[i], p.h[j])) {
+        continue;
+      }
+      hvsph::PairGeometry<D> g;
+      g.r = r;
+      g.e_ij = dx / r;
+      g.h_ij = 0.5 * (p.h[i] + p.h[j]);
+      g.dwdr = 0.5 * (hvsph::CubicBSpline::gradient<D::dims>(r / p.h[i], p.h[i]) +
+                      hvsph::CubicBSpline::gradient<D::dims>(r / p.h[j], p.h[j]));
+      const hvsph::PairRate<D> term = interaction.rate(a, state(j), g);
+      sum.drho += term.drho;
+      sum.dv += term.dv;
+      sum.de += term.de;
+      scale.drho += std::abs(term.drho);
+      scale_v += term.dv.norm();
+      scale.de += std::abs(term.de);
+      ++out.pairs;
+    }
+    const auto excess = [](double difference, double size) {
+      return size > 0.0 ? std::abs(difference) / size : std::abs(difference);
+    };
+    out.worst = std::max({out.worst, excess(rates.drho[i] - sum.drho, scale.drho),
+                          excess((rates.dv[i] - sum.dv).norm(), scale_v),
+                          excess(rates.de[i] - sum.de, scale.de)});
+  }
+  return out;
+}
+
+template <class D, class I>
+void check_against_gather(int cells) {
+  CAPTURE(D::dims);
+  hvsph::Solver<D, hvsph::CubicBSpline, I, hvsph::IdealGas> cell_list(lattice<D>(cells, 3),
+                                                                      {hvsph::IdealGas(1.4)});
+  const Mismatch listed_once = against_gather<D, I>(cell_list);
+  hvsph::Solver<D, hvsph::CubicBSpline, I, hvsph::IdealGas, hvsph::BruteForceSearch<D>> brute(
+      lattice<D>(cells, 3), {hvsph::IdealGas(1.4)});
+  const Mismatch listed_twice = against_gather<D, I>(brute);
+  CHECK(listed_once.pairs > 0);
+  CHECK(listed_once.pairs == cell_list.pair_count());  // directed pairs, though listed once
+  CHECK(listed_twice.pairs == brute.pair_count());
+  // the same sums in another order, the kernel slope factorised: round-off
+  CHECK(listed_once.worst <= 1e-12);
+  CHECK(listed_twice.worst <= 1e-12);
+}
+
+template <class D>
+typename D::Vector total_momentum_rate(const hvsph::Particles<D>& p,
+                                       const hvsph::Rates<D>& rates, double& scale) {
+  typename D::Vector total = D::Vector::Zero();
+  scale = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    total += p.m[i] * rates.dv[i];
+    scale += p.m[i] * rates.dv[i].norm();
+  }
+  return total;
+}
+
+}  // namespace
+
+TEST_CASE_TEMPLATE("the symmetric pass gives the rates of a per-particle gather (1D, 3D)", I,
+                   StandardAVC, StandardAV, StandardBare, hvsph::Riemann, hvsph::RiemannKinematic,
+                   hvsph::RiemannNoCohesion) {
+  check_against_gather<hvsph::Line, I>(300);
+  check_against_gather<hvsph::Space, I>(9);
+}
+
+TEST_CASE("Riemann2: the symmetric pass agrees between CellList and brute-force lists") {
+  using D = hvsph::Space;
+  hvsph::Solver<D, hvsph::CubicBSpline, hvsph::Riemann2, hvsph::IdealGas> cells(
+      lattice<D>(9, 5), {hvsph::IdealGas(1.4)});
+  hvsph::Solver<D, hvsph::CubicBSpline, hvsph::Riemann2, hvsph::IdealGas,
+                hvsph::BruteForceSearch<D>>
+      brute(lattice<D>(9, 5), {hvsph::IdealGas(1.4)});
+  const hvsph::Rates<D> a = cells.evaluate_rates();
+  const hvsph::Rates<D> b = brute.evaluate_rates();
+  // CellList keeps the particles in cell order, BruteForceSearch in creation order
+  std::vector<std::size_t> in_brute(a.dv.size());
+  for (std::size_t k = 0; k < a.dv.size(); ++k) in_brute[brute.particles().id[k]] = k;
+  double worst = 0.0, scale = 0.0;
+  const D::Vector momentum = total_momentum_rate(cells.particles(), a, scale);
+  for (std::size_t i = 0; i < a.dv.size(); ++i) {
+    const std::size_t k = in_brute[cells.particles().id[i]];
+    worst = std::max({worst, (a.dv[i] - b.dv[k]).norm() / (a.dv[i].norm() + 1.0),
+                      std::abs(a.de[i] - b.de[k]) / (std::abs(a.de[i]) + 1.0),
+                      std::abs(a.drho[i] - b.drho[k]) / (std::abs(a.drho[i]) + 1.0)});
+  }
+  CHECK(worst <= 1e-12);
+  CHECK(momentum.norm() <= 1e-14 * scale);  // pair by pair
+}
