@@ -167,6 +167,11 @@ struct RateOnly {
 };
 static_assert(hvsph::PairInteraction<RateOnly, Line>);
 
+template <class I>
+constexpr bool is_riemann = false;
+template <class R, class C, class P>
+constexpr bool is_riemann<hvsph::RiemannContact<R, C, P>> = true;
+
 //! |a - b| within `relative` of the larger magnitude (or both zero).
 bool close(double a, double b, double relative) {
   return std::abs(a - b) <= relative * std::max(std::abs(a), std::abs(b));
@@ -184,17 +189,19 @@ TEST_CASE_TEMPLATE("rates_of_pair: both rates of one evaluation are rate(i, j) a
     const PairGeometry<Line> gab = geometry(sa.x, a.h, sb.x, b.h);
     const hvsph::PairRates<Line> both = hvsph::rates_of_pair(interaction, sa, sb, gab);
     const PairRates<I> apart = rates_of(interaction, a, b);
-    if constexpr (std::is_same_v<I, RateOnly>) {  // the fallback is the two calls themselves
-      CHECK(both.i.dv[0] == apart.ij.dv[0]);
-      CHECK(both.j.dv[0] == apart.ji.dv[0]);
-      CHECK(both.j.de == apart.ji.de);
-      CHECK(both.j.drho == apart.ji.drho);
-    }
-    // the same arithmetic in another order: a few ulps
-    for (const auto& [one, other] : {std::pair{both.i, apart.ij}, std::pair{both.j, apart.ji}}) {
-      CHECK(close(one.drho, other.drho, 1e-13));
-      CHECK(close(one.dv[0], other.dv[0], 1e-13));
-      CHECK(close(one.de, other.de, 1e-13));
+    // i's half is rate(i, j) bit for bit (the RZ gather uses it); so is j's half for the
+    // schemes whose pair terms are symmetric expressions, and for the fallback
+    const auto same = [](const PairRate<Line>& x, const PairRate<Line>& y) {
+      return x.drho == y.drho && x.dv[0] == y.dv[0] && x.de == y.de;
+    };
+    CHECK(same(both.i, apart.ij));
+    if constexpr (is_riemann<I>) {
+      // j's contact solution is i's with the sides swapped: -U*, p* up to a few ulps
+      CHECK(close(both.j.drho, apart.ji.drho, 1e-13));
+      CHECK(close(both.j.dv[0], apart.ji.dv[0], 1e-13));
+      CHECK(close(both.j.de, apart.ji.de, 1e-13));
+    } else {
+      CHECK(same(both.j, apart.ji));
     }
     CHECK(std::abs(both.j.dv[0]) > 0.0);  // not vacuous
   }

@@ -110,7 +110,8 @@ struct RiemannContact {
   }
 
   //! Both rates of the pair from one contact solution: seen from j the axis turns round, so p* is
-  //! the same and U* changes sign (acoustic_contact with the sides swapped).
+  //! the same and U* changes sign (acoustic_contact with the sides swapped). i's half is bit for
+  //! bit what rate() gives.
   template <Dimension D>
   PairRates<D> pair_rates(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
     ContactSolution s = contact<D>(i, j, g);
@@ -120,21 +121,21 @@ struct RiemannContact {
     const double closing_j = s.u_star - u_j;  // U_j - U* on j's axis e_ji = -e_ij
     // 1/ρ_i is the same for all of i's pairs (hoisted out of the pair loop), 1/ρ_j one division
     const double inverse_rho_i = 1.0 / i.rho, inverse_rho_j = 1.0 / j.rho;
-    // 2 p*/(ρ_i ρ_j) W'/h, per unit mass of the other particle
-    const double pressure_factor = 2.0 * s.p_star * (inverse_rho_i * inverse_rho_j) * g.dwdr;
+    const double inverse_rho_ij = inverse_rho_i * inverse_rho_j;
+    const double pressure_factor_i = 2.0 * j.mass * s.p_star * inverse_rho_ij * g.dwdr;
+    const double pressure_factor_j = 2.0 * i.mass * s.p_star * inverse_rho_ij * g.dwdr;
     PairRates<D> out;
     if constexpr (Continuity::kinematic) {  // seed eq. (4)
-      const double v_dot_grad = -(u_i - u_j) * g.dwdr;
-      out.i.drho = i.rho * j.mass * inverse_rho_j * v_dot_grad;
-      out.j.drho = j.rho * i.mass * inverse_rho_i * v_dot_grad;
+      out.i.drho = -i.rho * j.mass * inverse_rho_j * (u_i - u_j) * g.dwdr;
+      out.j.drho = -j.rho * i.mass * inverse_rho_i * (u_i - u_j) * g.dwdr;
     } else {  // seed eq. (11)
       out.i.drho = -2.0 * i.rho * j.mass * inverse_rho_j * closing_i * g.dwdr;
       out.j.drho = -2.0 * j.rho * i.mass * inverse_rho_i * closing_j * g.dwdr;
     }
-    out.i.dv = (j.mass * pressure_factor) * g.e_ij;   // seed eq. (12)
-    out.j.dv = -(i.mass * pressure_factor) * g.e_ij;
-    out.i.de = -j.mass * pressure_factor * closing_i;  // seed eq. (13)
-    out.j.de = -i.mass * pressure_factor * closing_j;
+    out.i.dv = pressure_factor_i * g.e_ij;  // seed eq. (12)
+    out.j.dv = pressure_factor_j * -g.e_ij;
+    out.i.de = -pressure_factor_i * closing_i;  // seed eq. (13)
+    out.j.de = -pressure_factor_j * closing_j;
     return out;
   }
 

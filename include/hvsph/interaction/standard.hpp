@@ -58,31 +58,38 @@ struct ArtificialConductivity {
                     "alpha_u", ">= 0", alpha_u);
   }
 
-  //! Price (2008) eq. 28 per unit neighbour mass: j adds m_j × this to de_i/dt, and i adds
-  //! -m_i × this to de_j/dt (the flux is antisymmetric in the pair).
+  //! Whether the flux is on (α_u > 0); off at run time, the solver skips it.
+  bool active() const { return alpha_u != 0.0; }
+
+  //! What the two fluxes of a pair share: v_sig^u = sqrt(|p_i - p_j|/ρ̄_ij) and 1/ρ̄_ij.
+  struct PairTerms {
+    double v_sig;
+    double inverse_rho_bar;
+  };
   template <Dimension D>
-  double exchange(const PairState<D>& i, const PairState<D>& j, const PairGeometry<D>& g) const {
-    if (alpha_u == 0.0) return 0.0;  // switched off at run time: a branch that never changes
+  PairTerms pair_terms(const PairState<D>& i, const PairState<D>& j) const {
     const double inverse_rho_bar = 2.0 / (i.rho + j.rho);  // one division for both uses
-    const double v_sig = std::sqrt(std::abs(i.p - j.p) * inverse_rho_bar);
-    return alpha_u * v_sig * (i.e - j.e) * inverse_rho_bar * g.dwdr;
+    return {std::sqrt(std::abs(i.p - j.p) * inverse_rho_bar), inverse_rho_bar};
+  }
+
+  //! Price (2008) eq. 28 for one side: the flux into a particle of energy `e_to` from a
+  //! neighbour of mass `mass_from` and energy `e_from` (j → i, or i → j with the roles swapped).
+  double energy_rate(double mass_from, double e_to, double e_from, const PairTerms& t,
+                     double dwdr) const {
+    return mass_from * alpha_u * t.v_sig * (e_to - e_from) * t.inverse_rho_bar * dwdr;
   }
 
   //! Contribution of j to de_i/dt (Price 2008 eq. 28).
   template <Dimension D>
   double energy_rate(const PairState<D>& i, const PairState<D>& j,
                      const PairGeometry<D>& g) const {
-    return j.mass * exchange(i, j, g);
+    return energy_rate(j.mass, i.e, j.e, pair_terms(i, j), g.dwdr);
   }
 };
 
 //! No artificial heat flux: the term is compiled out.
 struct NoHeatFlux {
   static constexpr bool enabled = false;
-  template <Dimension D>
-  double exchange(const PairState<D>&, const PairState<D>&, const PairGeometry<D>&) const {
-    return 0.0;
-  }
   template <Dimension D>
   double energy_rate(const PairState<D>&, const PairState<D>&, const PairGeometry<D>&) const {
     return 0.0;
@@ -106,8 +113,9 @@ struct Standard {
     return pair_rates(i, j, g).i;  // the compiler drops j's half
   }
 
-  //! Both rates of the pair in one evaluation: the pressure term, Π_ij = Π_ji and the heat flux
-  //! are the pair's, each particle weights them with the other's mass.
+  //! Both rates of the pair in one evaluation: the pressure term, Π_ij = Π_ji and the heat
+  //! flux's v_sig^u are the pair's, each particle weights them with the other's mass. Each half
+  //! is bit for bit what rate() gives for its side.
   template <Dimension D>
   PairRates<D> pair_rates(const PairState<D>& i, const PairState<D>& j,
                           const PairGeometry<D>& g) const {
@@ -118,21 +126,21 @@ struct Standard {
     const double inverse_rho_i = 1.0 / i.rho, inverse_rho_j = 1.0 / j.rho;
     double pressure_term = (i.p + j.p) * (inverse_rho_i * inverse_rho_j);
     if constexpr (Viscosity::enabled) pressure_term += viscosity.pi(i, j, g);
-    // seed eq. (5) with Π_ij: dv_i/dt = -Σ m_j ((p_i + p_j)/(ρ_i ρ_j) + Π_ij) ∇_i W_ij
-    const typename D::Vector force = (pressure_term * g.dwdr) * g.e_ij;  // per unit mass of j
-    const double work = 0.5 * pressure_term * v_dot_grad;                // seed eq. (6), Π_ij/2
     PairRates<D> out;
     // seed eq. (4), read as m_j ρ_i/ρ_j (physics reference §1)
     out.i.drho = j.mass * i.rho * inverse_rho_j * v_dot_grad;
     out.j.drho = i.mass * j.rho * inverse_rho_i * v_dot_grad;
-    out.i.dv = j.mass * force;
-    out.j.dv = -i.mass * force;
-    out.i.de = j.mass * work;
-    out.j.de = i.mass * work;
+    // seed eq. (5) with Π_ij: dv_i/dt = -Σ m_j ((p_i + p_j)/(ρ_i ρ_j) + Π_ij) ∇_i W_ij
+    out.i.dv = (j.mass * pressure_term * g.dwdr) * g.e_ij;
+    out.j.dv = (i.mass * pressure_term * g.dwdr) * -g.e_ij;
+    // seed eq. (6) with Π_ij/2
+    out.i.de = 0.5 * j.mass * pressure_term * v_dot_grad;
+    out.j.de = 0.5 * i.mass * pressure_term * v_dot_grad;
     if constexpr (HeatFlux::enabled) {
-      const double flux = heat_flux.exchange(i, j, g);
-      out.i.de += j.mass * flux;
-      out.j.de -= i.mass * flux;
+      if (!heat_flux.active()) return out;  // α_u = 0: a branch that never changes in a run
+      const auto terms = heat_flux.pair_terms(i, j);  // one square root for both
+      out.i.de += heat_flux.energy_rate(j.mass, i.e, j.e, terms, g.dwdr);
+      out.j.de += heat_flux.energy_rate(i.mass, j.e, i.e, terms, g.dwdr);
     }
     return out;
   }
