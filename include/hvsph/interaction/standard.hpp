@@ -24,12 +24,15 @@ struct MonaghanViscosity {
     detail::require_positive("MonaghanViscosity", "epsilon", epsilon);
   }
 
+  //! Whether the viscosity is on (α or β > 0); off at run time, Standard skips it.
+  bool active() const { return alpha != 0.0 || beta != 0.0; }
+
   //! Π_ij of Monaghan (1992) eq. 4.2.
   template <Dimension D>
   double pi(const PairState<D>& i, const PairState<D>& j, const PairGeometry<D>& g) const {
     // v_ij·x_ij = -r (U_i - U_j) with x_ij = x_i - x_j = -r e_ij
     const double vx = -g.r * (axial_velocity(i, g) - axial_velocity(j, g));
-    if (vx >= 0.0 || (alpha == 0.0 && beta == 0.0)) return 0.0;  // receding, or switched off
+    if (vx >= 0.0) return 0.0;
     const double mu = g.h_ij * vx / (g.r * g.r + epsilon * g.h_ij * g.h_ij);
     // 1/ρ̄ = 2/(ρ_i + ρ_j): one division
     return (-alpha * 0.5 * (i.c + j.c) * mu + beta * mu * mu) * (2.0 / (i.rho + j.rho));
@@ -125,7 +128,9 @@ struct Standard {
     // 1/ρ_i is the same for all of i's pairs (hoisted out of the pair loop), 1/ρ_j one division
     const double inverse_rho_i = 1.0 / i.rho, inverse_rho_j = 1.0 / j.rho;
     double pressure_term = (i.p + j.p) * (inverse_rho_i * inverse_rho_j);
-    if constexpr (Viscosity::enabled) pressure_term += viscosity.pi(i, j, g);
+    if constexpr (Viscosity::enabled) {
+      if (viscosity.active()) pressure_term += viscosity.pi(i, j, g);  // a branch that never changes
+    }
     PairRates<D> out;
     // seed eq. (4), read as m_j ρ_i/ρ_j (physics reference §1)
     out.i.drho = j.mass * i.rho * inverse_rho_j * v_dot_grad;
@@ -137,7 +142,7 @@ struct Standard {
     out.i.de = 0.5 * j.mass * pressure_term * v_dot_grad;
     out.j.de = 0.5 * i.mass * pressure_term * v_dot_grad;
     if constexpr (HeatFlux::enabled) {
-      if (!heat_flux.active()) return out;  // α_u = 0: a branch that never changes in a run
+      if (!heat_flux.active()) return out;  // α_u = 0: a branch that never changes
       const auto terms = heat_flux.pair_terms(i, j);  // one square root for both
       out.i.de += heat_flux.energy_rate(j.mass, i.e, j.e, terms, g.dwdr);
       out.j.de += heat_flux.energy_rate(i.mass, j.e, i.e, terms, g.dwdr);
