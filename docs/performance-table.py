@@ -244,6 +244,10 @@ for eta in (120, 144):
     row("binning + sorting", f"whole CellList::build (binning, sort, pair set), n = 10^6, "
         f"η = {eta / 100}, {fmt(ppp)} pairs/particle", ns(t) + " ns" if t is not None else ns(t),
         "(no goal)", "")
+    t = get(NEIGHBOUR, f"neighbour/build_pairs_once/n:1000000/eta:{eta}", "time_per_particle")
+    row("binning + sorting", f"CellList::build_pairs_once (each pair listed once, the solver's "
+        f"lists in 3D), n = 10^6, η = {eta / 100}", ns(t) + " ns" if t is not None else ns(t),
+        "(no goal)", "")
 
 # ---- memory order ---------------------------------------------------------------------------
 for scheme in ("standard", "riemann"):
@@ -353,19 +357,19 @@ for dim in ("3d", "rz", "1d"):
 
 p("Neighbour search (ns per particle; pairs per particle in brackets):")
 p("")
-p("| n | η | binning + sort | build | iterate | gather |")
-p("|---|---|---|---|---|---|")
+p("| n | η | binning + sort | build | build, pairs once | iterate | gather |")
+p("|---|---|---|---|---|---|---|")
 for n in (1000, 10000, 100000, 1000000):
     for eta in (100, 120, 144, 150):
         vals = []
-        for what in ("binning", "build", "iterate", "gather"):
+        for what in ("binning", "build", "build_pairs_once", "iterate", "gather"):
             t = get(NEIGHBOUR, f"neighbour/{what}/n:{n}/eta:{eta}", "time_per_particle")
             vals.append(ns(t))
         if all(v == "not measured" for v in vals):
             continue
         ppp = get(NEIGHBOUR, f"neighbour/build/n:{n}/eta:{eta}", "pairs_per_particle")
         p(f"| {size(n)} | {eta / 100} | " + " | ".join(vals[:1]) + f" | {vals[1]} ({fmt(ppp)}) | "
-          + " | ".join(vals[2:]) + " |")
+          + " | ".join(vals[2:]) + " |")  # pairs once: half the entries
 p("")
 
 p("Whole step (particle·steps/s, share of the standalone state check):")

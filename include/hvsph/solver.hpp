@@ -624,13 +624,17 @@ class Solver {
     }
   }
 
-  //! Splits the particles, in memory order, into blocks of equal size at least the largest
-  //! |j - i| of the pairs the symmetric pass evaluates at i: a block then writes to itself and
-  //! its two neighbours only (to the next one only when every j > i), and the blocks of one
+  //! How the symmetric pass splits the particles, in memory order: into blocks of equal size, at
+  //! least the largest |j - i| of the pairs it evaluates at i. A block then writes to itself and
+  //! its two neighbours only (to the next one only when every j > i), so the blocks of one
   //! colour (index modulo 3, or 2) write to disjoint particles and run in parallel. Each particle
   //! receives its pairs in an order fixed by the lists alone: the same bits for any number of
   //! threads.
-  void update_pass_blocks() {
+  struct PassBlocks {
+    std::size_t size;     //!< particles a block
+    std::size_t colours;  //!< 3, or 2 when every j > i
+  };
+  PassBlocks pass_blocks() const {
     const std::size_t n = particles_.size();
     std::size_t forward = 0, backward = 0;  // largest j - i and i - j
     HVSPH_PRAGMA(omp parallel reduction(max : forward, backward))
@@ -644,9 +648,8 @@ class Solver {
         }
       }
     }
-    constexpr std::size_t chunk = 64;  // the smallest block
-    pass_block_size_ = std::max({forward, backward, chunk});
-    pass_colours_ = backward > 0 ? 3 : 2;
+    constexpr std::size_t smallest = 64;
+    return {std::max({forward, backward, smallest}), backward > 0 ? std::size_t{3} : std::size_t{2}};
   }
 
   //! The pair pass of symmetric_pass: each pair evaluated once, by rates_of_pair(), its two
@@ -654,9 +657,9 @@ class Solver {
   //! round-off, and the pass does half the pair arithmetic of a gather.
   void accumulate_each_pair_once() {
     const std::size_t n = particles_.size();
-    update_pass_blocks();
+    const PassBlocks split = pass_blocks();
+    const std::size_t size = split.size, colours = split.colours;
     signal_.assign(sound_speed_.begin(), sound_speed_.end());
-    const std::size_t size = pass_block_size_, colours = pass_colours_;
     const std::size_t blocks = (n + size - 1) / size;
     HVSPH_PRAGMA(omp parallel)
     {  // one decoding buffer per thread
@@ -1020,8 +1023,6 @@ class Solver {
   std::vector<Vector> x0_, v0_;
   std::vector<double> rho0_, e0_;
   std::vector<std::uint32_t> ghost_of_;  //!< axis ghosts: their source particles
-  std::size_t pass_block_size_ = 0;  //!< symmetric pass: particles a block (update_pass_blocks)
-  std::size_t pass_colours_ = 2;     //!< symmetric pass: colours of blocks
   std::vector<Vector> search_x_;         //!< particles then axis ghosts (geometries with an axis)
   std::vector<double> search_h_;
   double first_dt_ = 0.0;        //!< stable time step of the first step (min_dt_fraction)
