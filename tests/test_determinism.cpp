@@ -101,8 +101,9 @@ Outcome<hvsph::Space> cube_run() {
   const double dx = 1.0 / cells;
   hvsph::Particles<hvsph::Space> p;
   for (int k = 0; k < cells * cells * cells; ++k) {
-    const V x((k % cells + 0.5 + 0.2 * u(rng)) * dx, ((k / cells) % cells + 0.5 + 0.2 * u(rng)) * dx,
-              (k / (cells * cells) + 0.5 + 0.2 * u(rng)) * dx);
+    const int ix = k % cells, iy = (k / cells) % cells, iz = k / (cells * cells);
+    const V x((ix + 0.5 + 0.2 * u(rng)) * dx, (iy + 0.5 + 0.2 * u(rng)) * dx,
+              (iz + 0.5 + 0.2 * u(rng)) * dx);
     p.add(x, V(u(rng), u(rng), u(rng)), dx * dx * dx, 1.0 + 0.3 * u(rng), 2.0 + u(rng));
   }
   hvsph::SolverSettings settings;
