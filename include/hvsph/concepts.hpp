@@ -57,7 +57,8 @@ concept NeighbourRange =
 //! A neighbour search: `build(x, h, support)` finds every pair closer than support·max(h_i, h_j);
 //! `neighbours(i)` lists the j of particle i (never i itself), a NeighbourRange; `cell_order()` is a permutation
 //! that puts particles in memory order of the search (identity if it has none); `pair_count()`
-//! the number of directed pairs found.
+//! the number of directed pairs found. Optional: `build_pairs_once(x, h, support)`, the same
+//! pairs each listed once (`pair_count()` then counts pairs), for the solver's symmetric pass.
 template <class S, class D>
 concept NeighbourSearch =
     Dimension<D> && requires(S s, const S& cs, const std::vector<typename D::Vector>& x,

@@ -61,7 +61,7 @@ struct ArtificialConductivity {
                     "alpha_u", ">= 0", alpha_u);
   }
 
-  //! Whether the flux is on (α_u > 0); off at run time, the solver skips it.
+  //! Whether the flux is on (α_u > 0); off at run time, Standard skips it.
   bool active() const { return alpha_u != 0.0; }
 
   //! What the two fluxes of a pair share: v_sig^u = sqrt(|p_i - p_j|/ρ̄_ij) and 1/ρ̄_ij.

@@ -144,16 +144,16 @@ class CellList {
   using Coordinates = std::array<std::int64_t, D::dims>;
 
   void build(const std::vector<Vector>& x, const std::vector<double>& h, double support,
-             bool pairs_once) {
+             bool each_pair_once) {
     const std::size_t n = x.size();
     order_.resize(n);
-    pairs_once_ = pairs_once;
+    pairs_once_ = each_pair_once;
     if (n == 0) {
       lists_ = CodedNeighbourLists{};
       return;
     }
     bin(x, h, support);
-    if (pairs_once) {
+    if (each_pair_once) {
       gather_narrow<true>(x, h, support);
     } else {
       gather_narrow<false>(x, h, support);
@@ -219,11 +219,11 @@ class CellList {
   }
 
   //! Narrow lists: for each i the j with h_j ≤ h_i within support·h_i (for pairs_once, of
-  //! equal h only the j > i), in one pass over the candidates, in cell order and coded as one run. Each thread takes a contiguous block of
-  //! particles and writes into its own region of the code array, sized from the same block's
-  //! codes in the last build (+1/16); the regions are then closed up in block order, so the lists
-  //! do not depend on the thread count and need no second array. A block that outgrows its
-  //! region continues in a spill buffer.
+  //! equal h only the j > i), in one pass over the candidates, in cell order and coded as one
+  //! run. Each thread takes a contiguous block of particles and writes into its own region of
+  //! the code array, sized from the same block's codes in the last build (+1/16); the regions are
+  //! then closed up in block order, so the lists do not depend on the thread count and need no
+  //! second array. A block that outgrows its region continues in a spill buffer.
   template <bool pairs_once>
   void gather_narrow(const std::vector<Vector>& x, const std::vector<double>& h, double support) {
     const std::size_t n = x.size();
