@@ -5,35 +5,15 @@
 
 #include <hvsph/hvsph.hpp>
 
+#include "jittered_lattice.hpp"
+
 #include <cmath>
-#include <random>
 
 namespace {
 
 using StandardAVC = hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>;
 
-//! A cube of side `cells` lattice points with spacing dx, jittered by `jitter`·dx.
-template <class D>
-hvsph::Particles<D> lattice(int cells, double jitter, double velocity, std::uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const double dx = 1.0 / cells;
-  hvsph::Particles<D> p;
-  int total = 1;
-  for (int d = 0; d < D::dims; ++d) total *= cells;
-  for (int k = 0; k < total; ++k) {
-    typename D::Vector x, v;
-    int rest = k;
-    for (int d = 0; d < D::dims; ++d) {
-      x[d] = (rest % cells + 0.5 + jitter * u(rng)) * dx;
-      v[d] = velocity * u(rng);
-      rest /= cells;
-    }
-    const double rho = 1.0 + 0.2 * jitter * u(rng);
-    p.add(x, v, std::pow(dx, D::dims), rho, 2.0 + jitter * u(rng));
-  }
-  return p;
-}
+using test_support::lattice;
 
 template <class D, class I>
 void check_conservation(int cells) {

@@ -8,9 +8,10 @@
 
 #include <hvsph/hvsph.hpp>
 
+#include "jittered_lattice.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <vector>
 
 namespace {
@@ -19,27 +20,10 @@ using StandardAVC = hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialC
 using StandardAV = hvsph::Standard<hvsph::MonaghanViscosity, hvsph::NoHeatFlux>;
 using StandardBare = hvsph::Standard<hvsph::NoViscosity, hvsph::NoHeatFlux>;
 
-//! A jittered lattice of side `cells` with random velocities, densities and energies: unequal h,
-//! so the pairs are listed with either particle.
+//! Jittered (unequal h, so the pairs are listed with either particle), moving, ρ and e random.
 template <class D>
 hvsph::Particles<D> lattice(int cells, std::uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const double dx = 1.0 / cells;
-  hvsph::Particles<D> p;
-  int total = 1;
-  for (int d = 0; d < D::dims; ++d) total *= cells;
-  for (int k = 0; k < total; ++k) {
-    typename D::Vector x, v;
-    int rest = k;
-    for (int d = 0; d < D::dims; ++d) {
-      x[d] = (rest % cells + 0.5 + 0.25 * u(rng)) * dx;
-      v[d] = 0.5 * u(rng);
-      rest /= cells;
-    }
-    p.add(x, v, std::pow(dx, D::dims), 1.0 + 0.3 * u(rng), 2.0 + u(rng));
-  }
-  return p;
+  return test_support::lattice<D>(cells, 0.25, 0.5, seed);
 }
 
 struct Mismatch {
