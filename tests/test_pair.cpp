@@ -70,6 +70,7 @@ StateOf<I> state_of(const Particle& q) {
   s.v = V(q.v);
   s.mass = q.m;
   s.rho = q.rho;
+  s.inverse_rho = 1.0 / q.rho;
   s.e = q.e;
   s.p = q.p;
   s.c = q.c;

@@ -45,6 +45,7 @@ Mismatch against_gather(S& solver) {
     s.v = p.v[k];
     s.mass = p.m[k];
     s.rho = p.rho[k];
+    s.inverse_rho = 1.0 / p.rho[k];
     s.e = p.e[k];
     s.p = solver.pressure(k);
     s.c = solver.sound_speed(k);
@@ -146,4 +147,47 @@ TEST_CASE("Riemann2: the symmetric pass agrees between CellList and brute-force 
   }
   CHECK(worst <= 1e-12);
   CHECK(momentum.norm() <= 1e-14 * scale);  // pair by pair
+}
+
+namespace {
+
+//! Riemann2's kernel-corrected gradients are exact for linear fields (Randles & Libersky 1996,
+//! eq. 23): p = p0 + b·x and v = v0 + A x give ∇p = b and ∇v = A at every particle, whether the
+//! sums run each pair once (CellList) or over both entries (BruteForceSearch), at the free
+//! surface too. The sums gather each pair into both particles, so this checks j's half.
+template <class D, class Search>
+void check_linear_fields_exact(int cells) {
+  CAPTURE(D::dims);
+  constexpr double gamma = 1.4;
+  hvsph::Particles<D> p = test_support::lattice<D>(cells, 0.25, 0.0, 7);
+  typename D::Vector slope_p;
+  Eigen::Matrix<double, D::dims, D::dims> slope_v;
+  for (int a = 0; a < D::dims; ++a) {
+    slope_p[a] = 0.3 + 0.2 * a;
+    for (int b = 0; b < D::dims; ++b) slope_v(a, b) = 0.1 * (a + 1) - 0.25 * b;
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double pressure = 1.0 + slope_p.dot(p.x[i]);
+    p.e[i] = pressure / ((gamma - 1.0) * p.rho[i]);  // p = (γ - 1) ρ e
+    p.v[i] = D::Vector::Constant(0.2) + slope_v * p.x[i];
+  }
+  hvsph::Solver<D, hvsph::CubicBSpline, hvsph::Riemann2, hvsph::IdealGas, Search> solver(
+      p, {hvsph::IdealGas(gamma)});
+  solver.evaluate_rates();
+  double worst_p = 0.0, worst_v = 0.0;
+  for (std::size_t i = 0; i < solver.particles().size(); ++i) {
+    worst_p = std::max(worst_p, (solver.pressure_gradient(i) - slope_p).norm() / slope_p.norm());
+    worst_v = std::max(worst_v, (solver.velocity_gradient(i) - slope_v).norm() / slope_v.norm());
+  }
+  CHECK(worst_p <= 1e-10);
+  CHECK(worst_v <= 1e-10);
+}
+
+}  // namespace
+
+TEST_CASE("Riemann2: the symmetric gradient pass is exact for linear fields (1D, 3D)") {
+  check_linear_fields_exact<hvsph::Line, hvsph::CellList<hvsph::Line>>(200);
+  check_linear_fields_exact<hvsph::Line, hvsph::BruteForceSearch<hvsph::Line>>(200);
+  check_linear_fields_exact<hvsph::Space, hvsph::CellList<hvsph::Space>>(8);
+  check_linear_fields_exact<hvsph::Space, hvsph::BruteForceSearch<hvsph::Space>>(8);
 }

@@ -315,7 +315,7 @@ class Solver {
                         bytes(p.h) + bytes(p.material) + bytes(p.held) + bytes(p.id);
     total += bytes(rates_.drho) + bytes(rates_.dv) + bytes(rates_.de);
     total += bytes(pressure_) + bytes(sound_speed_) + bytes(signal_) + bytes(grad_p_) +
-             bytes(grad_v_) + bytes(inverse_h_) + bytes(gradient_scale_) +
+             bytes(grad_v_) + bytes(correction_) + bytes(inverse_density_) + bytes(inverse_h_) + bytes(gradient_scale_) +
              bytes(kernel_mass_) + bytes(pair_weight_) + bytes(x0_) + bytes(v0_) + bytes(rho0_) + bytes(e0_);
     total += bytes(ghost_of_) + bytes(search_x_) + bytes(search_h_);
     if constexpr (requires { search_.memory_bytes(); }) total += search_.memory_bytes();
@@ -335,6 +335,19 @@ class Solver {
   double pressure(std::size_t i) const { return eos_state(i).pressure; }
   //! Sound speed of particle i from its material's EOS.
   double sound_speed(std::size_t i) const { return eos_state(i).sound_speed; }
+
+  //! The kernel-corrected ∇p and ∇v ((∇v)_ab = ∂v_a/∂x_b) of particle i as the last rate
+  //! evaluation computed them (interactions with a gradient pass only).
+  const Vector& pressure_gradient(std::size_t i) const
+    requires(I::needs_gradients)
+  {
+    return grad_p_.at(i);
+  }
+  const Matrix& velocity_gradient(std::size_t i) const
+    requires(I::needs_gradients)
+  {
+    return grad_v_.at(i);
+  }
 
   //! Semi-discrete rates of the current state (also fills the stable time step).
   const Rates<D>& evaluate_rates() {
@@ -632,6 +645,7 @@ class Solver {
     if constexpr (D::has_geometric_sources) s.mass = kernel_mass_[i];
     else s.mass = D::kernel_mass(particles_.m[i], particles_.x[i]);
     s.rho = particles_.rho[i];
+    s.inverse_rho = inverse_density_[i];
     s.e = particles_.e[i];
     s.p = pressure_[i];
     s.c = sound_speed_[i];
@@ -715,11 +729,13 @@ class Solver {
     update_kernel_factors();
     pressure_.resize(n);
     sound_speed_.resize(n);
+    inverse_density_.resize(n);
     HVSPH_PARALLEL_FOR
     for (std::size_t i = 0; i < n; ++i) {
       const EosState s = eos_state(i);
       pressure_[i] = s.pressure;
       sound_speed_[i] = s.sound_speed;
+      inverse_density_[i] = 1.0 / particles_.rho[i];
     }
     if constexpr (I::needs_gradients) compute_gradients();
     rates_.resize(n);
@@ -734,10 +750,9 @@ class Solver {
   //! geometry); RZ gathers per particle, since its axis ghosts and hoop sums belong to one side.
   static constexpr bool symmetric_pass = !D::has_axis && !D::has_geometric_sources;
   //! Whether the search lists each pair once (CellList::build_pairs_once), for the symmetric
-  //! pass; the gradient pass of second-order interactions gathers, so it keeps both entries.
+  //! pass (and the symmetric gradient pass of second-order interactions).
   static constexpr bool pairs_once =
-      symmetric_pass && !I::needs_gradients &&
-      requires(S& s, const std::vector<Vector>& x, const std::vector<double>& h) {
+      symmetric_pass && requires(S& s, const std::vector<Vector>& x, const std::vector<double>& h) {
         s.build_pairs_once(x, h, 1.0);
       };
 
@@ -797,14 +812,14 @@ class Solver {
     return {std::max({forward, backward, smallest}), backward > 0 ? std::size_t{3} : std::size_t{2}};
   }
 
-  //! The pair pass of symmetric_pass: each pair evaluated once, by rates_of_pair(), its two
-  //! rates added to both particles: momentum is exchanged pair by pair, so it is conserved to
-  //! round-off, and the pass does half the pair arithmetic of a gather.
-  void accumulate_each_pair_once() {
+  //! Calls add_pairs_of(i, buffer) for every particle, in the blocks and colours of
+  //! pass_blocks(): a call may add to the sums of i and of every j that i owns, and each particle
+  //! receives its pairs in an order the lists alone fix (the same bits for any thread count).
+  template <class F>
+  void for_each_owner_in_blocks(F&& add_pairs_of) {
     const std::size_t n = particles_.size();
     const PassBlocks split = pass_blocks();
     const std::size_t size = split.size, colours = split.colours;
-    signal_.assign(sound_speed_.begin(), sound_speed_.end());
     const std::size_t blocks = (n + size - 1) / size;
     HVSPH_PRAGMA(omp parallel)
     {  // one decoding buffer per thread
@@ -814,11 +829,21 @@ class Solver {
         for (std::size_t k = 0; k < (blocks + colours - 1 - colour) / colours; ++k) {
           const std::size_t b = colours * k + colour;
           for (std::size_t i = b * size; i < std::min(n, (b + 1) * size); ++i) {
-            accumulate_pairs_of(i, buffer);
+            add_pairs_of(i, buffer);
           }
         }  // the implied barrier: one colour after the other
       }
     }
+  }
+
+  //! The pair pass of symmetric_pass: each pair evaluated once, by rates_of_pair(), its two
+  //! rates added to both particles: momentum is exchanged pair by pair, so it is conserved to
+  //! round-off, and the pass does half the pair arithmetic of a gather.
+  void accumulate_each_pair_once() {
+    signal_.assign(sound_speed_.begin(), sound_speed_.end());
+    for_each_owner_in_blocks([this](std::size_t i, NeighbourBuffer& buffer) {
+      accumulate_pairs_of(i, buffer);
+    });
   }
 
   //! Adds the pairs i owns (owned_neighbours_of) to the rates and signal velocities of i and j.
@@ -897,6 +922,73 @@ class Solver {
   //! ∇q_i = (Σ_j V_j (q_j - q_i) ⊗ ∇_i W_ij) M_i⁻¹, M_i = Σ_j V_j (x_j - x_i) ⊗ ∇_i W_ij
   //! (Randles & Libersky 1996, Comput Methods Appl Mech Eng 139, eq. 23).
   void compute_gradients() {
+    if constexpr (symmetric_pass) compute_gradients_each_pair_once();
+    else compute_gradients_per_particle();
+  }
+
+  //! The M_i of compute_gradients, symmetric ((x_j - x_i) ⊗ ∇_i W_ij = -r W' e_ij ⊗ e_ij): its
+  //! upper triangle, row by row.
+  using SymmetricMatrix = Eigen::Matrix<double, D::dims*(D::dims + 1) / 2, 1>;
+
+  //! ∇p_i and ∇v_i from the sums gp = Σ V_j (p_j - p_i) ∇_i W_ij, gv = Σ V_j (v_j - v_i) ⊗ ∇_i W_ij
+  //! and M_i (Randles & Libersky 1996, eq. 23); where M_i is singular (too few neighbours to fit
+  //! a gradient), zero: first order at that particle.
+  void set_corrected_gradients(std::size_t i, const Matrix& m, const Vector& gp, const Matrix& gv) {
+    Matrix inverse = Matrix::Zero();
+    bool invertible = false;
+    if constexpr (D::dims == 1) {
+      invertible = std::abs(m(0, 0)) > 0.0;
+      if (invertible) inverse(0, 0) = 1.0 / m(0, 0);
+    } else {
+      double determinant = 0.0;
+      m.computeInverseAndDetWithCheck(inverse, determinant, invertible, 1e-12 * m.norm());
+    }
+    grad_p_[i] = invertible ? Vector(inverse.transpose() * gp) : Vector::Zero();
+    grad_v_[i] = invertible ? Matrix(gv * inverse) : Matrix::Zero();
+  }
+
+  //! compute_gradients in Cartesian geometry, each pair once for both particles. Seen from j the
+  //! pair's terms are i's with the volumes swapped: (x_i - x_j) ⊗ ∇_j W_ji = (x_j - x_i) ⊗ ∇_i W_ij,
+  //! (q_i - q_j) ∇_j W_ji = (q_j - q_i) ∇_i W_ij. The sums gather in grad_p_, grad_v_ and
+  //! correction_, in the blocks of the pair pass (the same bits for any thread count).
+  void compute_gradients_each_pair_once() {
+    const std::size_t n = particles_.size();
+    grad_p_.assign(n, Vector::Zero());
+    grad_v_.assign(n, Matrix::Zero());
+    correction_.assign(n, SymmetricMatrix::Zero());
+    for_each_owner_in_blocks([this](std::size_t i, NeighbourBuffer& buffer) {
+      const double volume_i = D::volume(particles_.m[i], particles_.rho[i], particles_.x[i]);
+      PairGeometry<D> g;
+      for (const std::uint32_t j : owned_neighbours_of(i, buffer)) {
+        if (!geometry(i, j, g)) continue;
+        const double volume_j = D::volume(particles_.m[j], particles_.rho[j], particles_.x[j]);
+        const Vector grad_w = -g.dwdr * g.e_ij;  // ∇_i W_ij
+        SymmetricMatrix outer;
+        for (int a = 0, k = 0; a < D::dims; ++a) {
+          for (int b = a; b < D::dims; ++b, ++k) outer[k] = g.r * g.e_ij[a] * grad_w[b];
+        }
+        const Vector pressure_term = (pressure_[j] - pressure_[i]) * grad_w;
+        const Matrix velocity_term = (particles_.v[j] - particles_.v[i]) * grad_w.transpose();
+        correction_[i] += volume_j * outer;
+        grad_p_[i] += volume_j * pressure_term;
+        grad_v_[i] += volume_j * velocity_term;
+        correction_[j] += volume_i * outer;
+        grad_p_[j] += volume_i * pressure_term;
+        grad_v_[j] += volume_i * velocity_term;
+      }
+    });
+    HVSPH_PARALLEL_FOR
+    for (std::size_t i = 0; i < n; ++i) {
+      Matrix m;
+      for (int a = 0, k = 0; a < D::dims; ++a) {
+        for (int b = a; b < D::dims; ++b, ++k) m(a, b) = m(b, a) = correction_[i][k];
+      }
+      set_corrected_gradients(i, m, Vector(grad_p_[i]), Matrix(grad_v_[i]));
+    }
+  }
+
+  //! compute_gradients as a gather over each particle's neighbours and axis ghosts (RZ).
+  void compute_gradients_per_particle() {
     const std::size_t n = particles_.size();
     grad_p_.resize(n);
     grad_v_.resize(n);
@@ -919,18 +1011,7 @@ class Solver {
           gp += (volume * (pressure_[k] - pressure_[i])) * grad_w;
           gv += volume * (v_j - particles_.v[i]) * grad_w.transpose();
         }
-        Matrix inverse = Matrix::Zero();
-        bool invertible = false;
-        if constexpr (D::dims == 1) {
-          invertible = std::abs(m(0, 0)) > 0.0;
-          if (invertible) inverse(0, 0) = 1.0 / m(0, 0);
-        } else {
-          double determinant = 0.0;
-          m.computeInverseAndDetWithCheck(inverse, determinant, invertible, 1e-12 * m.norm());
-        }
-        // Too few neighbours to fit a gradient: fall back to first order at this particle.
-        grad_p_[i] = invertible ? Vector(inverse.transpose() * gp) : Vector::Zero();
-        grad_v_[i] = invertible ? Matrix(gv * inverse) : Matrix::Zero();
+        set_corrected_gradients(i, m, gp, gv);
       }
     }
   }
@@ -1161,10 +1242,12 @@ class Solver {
   Budget<D> initial_budget_{};
   Rates<D> rates_;
   std::vector<double> pressure_, sound_speed_, signal_;
+  std::vector<double> inverse_density_;  //!< 1/ρ of each particle (compute_rates)
   std::vector<double> inverse_h_, gradient_scale_;  //!< per neighbour index (update_kernel_factors)
   std::vector<double> kernel_mass_, pair_weight_;   //!< RZ only: planar mass, pair weight
   std::vector<Vector> grad_p_;
   std::vector<Matrix> grad_v_;
+  std::vector<SymmetricMatrix> correction_;  //!< M_i of the symmetric gradient pass
   std::vector<Vector> x0_, v0_;
   std::vector<double> rho0_, e0_;
   std::vector<std::uint32_t> ghost_of_;  //!< axis ghosts: their source particles

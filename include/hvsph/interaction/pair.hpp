@@ -1,6 +1,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <concepts>
+#include <limits>
 
 #include "hvsph/concepts.hpp"
 
@@ -17,6 +18,9 @@ struct PairState {
   double e;
   double p;
   double c;
+  //! 1/ρ, which the solver computes once per particle and evaluation, so that a pair takes no
+  //! division for it; NaN until set, so that a state built without it cannot go unnoticed.
+  double inverse_rho = std::numeric_limits<double>::quiet_NaN();
 };
 
 //! PairState plus the limited-reconstruction gradients that second-order interactions need.
@@ -83,6 +87,12 @@ PairRates<D> rates_of_pair(const I& interaction, const State& i, const State& j,
   } else {
     return {interaction.rate(i, j, g), interaction.rate(j, i, reversed(g))};
   }
+}
+
+//! 1/ρ̄_ij = 2/(ρ_i + ρ_j), the inverse of the pair's mean density.
+template <Dimension D>
+double inverse_mean_density(const PairState<D>& i, const PairState<D>& j) {
+  return 2.0 / (i.rho + j.rho);
 }
 
 //! Velocity of i along the pair axis, U_i = v_i·e_ij (seed §3).

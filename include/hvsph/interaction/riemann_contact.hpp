@@ -119,8 +119,7 @@ struct RiemannContact {
     const double u_i = axial_velocity(i, g), u_j = axial_velocity(j, g);
     const double closing_i = u_i - s.u_star;  // U_i - U*
     const double closing_j = s.u_star - u_j;  // U_j - U* on j's axis e_ji = -e_ij
-    // 1/ρ_i is the same for all of i's pairs (hoisted out of the pair loop), 1/ρ_j one division
-    const double inverse_rho_i = 1.0 / i.rho, inverse_rho_j = 1.0 / j.rho;
+    const double inverse_rho_i = i.inverse_rho, inverse_rho_j = j.inverse_rho;
     const double inverse_rho_ij = inverse_rho_i * inverse_rho_j;
     const double pressure_factor_i = 2.0 * j.mass * s.p_star * inverse_rho_ij * g.dwdr;
     const double pressure_factor_j = 2.0 * i.mass * s.p_star * inverse_rho_ij * g.dwdr;

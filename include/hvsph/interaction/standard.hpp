@@ -30,12 +30,17 @@ struct MonaghanViscosity {
   //! Π_ij of Monaghan (1992) eq. 4.2.
   template <Dimension D>
   double pi(const PairState<D>& i, const PairState<D>& j, const PairGeometry<D>& g) const {
+    return pi(i, j, g, inverse_mean_density(i, j));
+  }
+  //! The same with 1/ρ̄_ij given (a pair loop that needs it for the heat flux too).
+  template <Dimension D>
+  double pi(const PairState<D>& i, const PairState<D>& j, const PairGeometry<D>& g,
+            double inverse_rho_bar) const {
     // v_ij·x_ij = -r (U_i - U_j) with x_ij = x_i - x_j = -r e_ij
     const double vx = -g.r * (axial_velocity(i, g) - axial_velocity(j, g));
     if (vx >= 0.0) return 0.0;
     const double mu = g.h_ij * vx / (g.r * g.r + epsilon * g.h_ij * g.h_ij);
-    // 1/ρ̄ = 2/(ρ_i + ρ_j): one division
-    return (-alpha * 0.5 * (i.c + j.c) * mu + beta * mu * mu) * (2.0 / (i.rho + j.rho));
+    return (-alpha * 0.5 * (i.c + j.c) * mu + beta * mu * mu) * inverse_rho_bar;
   }
 };
 
@@ -71,7 +76,12 @@ struct ArtificialConductivity {
   };
   template <Dimension D>
   PairTerms pair_terms(const PairState<D>& i, const PairState<D>& j) const {
-    const double inverse_rho_bar = 2.0 / (i.rho + j.rho);  // one division for both uses
+    return pair_terms(i, j, inverse_mean_density(i, j));
+  }
+  //! The same with 1/ρ̄_ij given.
+  template <Dimension D>
+  PairTerms pair_terms(const PairState<D>& i, const PairState<D>& j,
+                       double inverse_rho_bar) const {
     return {std::sqrt(std::abs(i.p - j.p) * inverse_rho_bar), inverse_rho_bar};
   }
 
@@ -125,11 +135,14 @@ struct Standard {
     // ∇_i W_ij = dW/dr (x_i - x_j)/r = -dW/dr e_ij; (v_i - v_j)·∇_i W_ij = -dW/dr (U_i - U_j),
     // the same seen from j (both factors change sign)
     const double v_dot_grad = -g.dwdr * (axial_velocity(i, g) - axial_velocity(j, g));
-    // 1/ρ_i is the same for all of i's pairs (hoisted out of the pair loop), 1/ρ_j one division
-    const double inverse_rho_i = 1.0 / i.rho, inverse_rho_j = 1.0 / j.rho;
+    const double inverse_rho_i = i.inverse_rho, inverse_rho_j = j.inverse_rho;
+    // Π_ij and the heat flux share 1/ρ̄_ij: one division (where neither is on, compiled out)
+    [[maybe_unused]] const double inverse_rho_bar = inverse_mean_density(i, j);
     double pressure_term = (i.p + j.p) * (inverse_rho_i * inverse_rho_j);
     if constexpr (Viscosity::enabled) {
-      if (viscosity.active()) pressure_term += viscosity.pi(i, j, g);  // a branch that never changes
+      if (viscosity.active()) {  // a branch that never changes
+        pressure_term += viscosity.pi(i, j, g, inverse_rho_bar);
+      }
     }
     PairRates<D> out;
     // seed eq. (4), read as m_j ρ_i/ρ_j (physics reference §1)
@@ -143,7 +156,7 @@ struct Standard {
     out.j.de = 0.5 * i.mass * pressure_term * v_dot_grad;
     if constexpr (HeatFlux::enabled) {
       if (!heat_flux.active()) return out;  // α_u = 0: a branch that never changes
-      const auto terms = heat_flux.pair_terms(i, j);  // one square root for both
+      const auto terms = heat_flux.pair_terms(i, j, inverse_rho_bar);  // one square root for both
       out.i.de += heat_flux.energy_rate(j.mass, i.e, j.e, terms, g.dwdr);
       out.j.de += heat_flux.energy_rate(i.mass, j.e, i.e, terms, g.dwdr);
     }
