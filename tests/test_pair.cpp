@@ -468,3 +468,14 @@ TEST_CASE("viscosity and conductivity constructors reject bad parameters") {
   CHECK(message([] { ArtificialConductivity c(-0.1); (void)c; }).find("alpha_u") !=
         std::string::npos);
 }
+
+TEST_CASE("PairState: a state whose 1/ρ was not set makes the rates NaN, not silently wrong") {
+  hvsph::PairState<Line> a = state_of<StandardAVC>({0.0, 0.4, 0.7, 1.3, 2.1, 1.9, 1.4, 0.11});
+  const hvsph::PairState<Line> b = state_of<StandardAVC>({0.08, -0.25, 0.35, 0.6, 0.9, 0.35, 0.95, 0.16});
+  const PairGeometry<Line> g = geometry(a.x, 0.11, b.x, 0.16);
+  CHECK(std::isfinite(StandardAVC{}.rate(a, b, g).dv[0]));
+  a.inverse_rho = hvsph::PairState<Line>{}.inverse_rho;  // as a state built by hand without it
+  CHECK(std::isnan(a.inverse_rho));
+  CHECK(std::isnan(StandardAVC{}.rate(a, b, g).dv[0]));
+  CHECK(std::isnan(hvsph::Riemann{}.rate(a, b, g).dv[0]));
+}
