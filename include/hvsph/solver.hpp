@@ -315,8 +315,9 @@ class Solver {
                         bytes(p.h) + bytes(p.material) + bytes(p.held) + bytes(p.id);
     total += bytes(rates_.drho) + bytes(rates_.dv) + bytes(rates_.de);
     total += bytes(pressure_) + bytes(sound_speed_) + bytes(signal_) + bytes(grad_p_) +
-             bytes(grad_v_) + bytes(correction_) + bytes(inverse_density_) + bytes(inverse_h_) + bytes(gradient_scale_) +
-             bytes(kernel_mass_) + bytes(pair_weight_) + bytes(x0_) + bytes(v0_) + bytes(rho0_) + bytes(e0_);
+             bytes(grad_v_) + bytes(correction_) + bytes(inverse_density_) + bytes(inverse_h_) +
+             bytes(gradient_scale_) + bytes(kernel_mass_) + bytes(pair_weight_) + bytes(x0_) +
+             bytes(v0_) + bytes(rho0_) + bytes(e0_);
     total += bytes(ghost_of_) + bytes(search_x_) + bytes(search_h_);
     if constexpr (requires { search_.memory_bytes(); }) total += search_.memory_bytes();
     return total;
