@@ -9,7 +9,9 @@
 #   bash docs/performance.sh --quick   # a check that everything runs: small sizes, short runs,
 #                                      # results in build/perf/quick/, docs/ untouched
 # Environment: BENCHMARKS (a subset to re-run), BUILD_DIR (default build/perf), JOBS (default 2), MIN_TIME (seconds per
-# benchmark, default 0.5), REPETITIONS (default 1); for a trial of the full study that leaves
+# benchmark, default 0.5), REPETITIONS (default 1), INTERLEAVE=1 (Google Benchmark's random
+# interleaving of the repetitions, so that the two sides of a ratio sample the same minutes of a
+# machine whose speed drifts; the tables then take the medians); for a trial of the full study that leaves
 # docs/ alone, OUT_DIR (default docs/data/bench) and TABLE (default docs/performance.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,6 +34,7 @@ else
   repetitions=${REPETITIONS:-1}
   filter=''
 fi
+interleave=${INTERLEAVE:-0}
 mkdir -p "$out"
 
 # BENCHMARKS="bench_a bench_b" re-runs only those (the others' JSON files are kept).
@@ -65,7 +68,8 @@ export OMP_NUM_THREADS=2 OMP_PROC_BIND=close OMP_PLACES=cores
   echo "flags: $(sed -n 's/^CXX_FLAGS = //p' "$build/bench/CMakeFiles/bench_pair_loops.dir/flags.make")"
   echo "defines: $(sed -n 's/^CXX_DEFINES = //p' "$build/bench/CMakeFiles/bench_pair_loops.dir/flags.make")"
   echo "openmp: OMP_NUM_THREADS=$OMP_NUM_THREADS OMP_PROC_BIND=$OMP_PROC_BIND OMP_PLACES=$OMP_PLACES"
-  echo "benchmark options: --benchmark_min_time=$min_time --benchmark_repetitions=$repetitions"
+  echo "benchmark options: --benchmark_min_time=$min_time --benchmark_repetitions=$repetitions$(
+    ((interleave)) && echo ' --benchmark_enable_random_interleaving=true')"
   if ((quick)); then echo "mode: --quick (small sizes, short runs: not for the record)"; fi
 } >"$out/machine.txt"
 cat "$out/machine.txt"
@@ -75,6 +79,7 @@ for name in "${benchmarks[@]}"; do
   args=(--benchmark_min_time="$min_time" --benchmark_repetitions="$repetitions"
         --benchmark_out="$out/$name.json" --benchmark_out_format=json)
   if ((repetitions > 1)); then args+=(--benchmark_report_aggregates_only=true); fi
+  if ((interleave)); then args+=(--benchmark_enable_random_interleaving=true); fi
   if [[ -n "$filter" ]]; then args+=(--benchmark_filter="$filter"); fi
   start=$SECONDS
   "$build/bench/$name" "${args[@]}"
