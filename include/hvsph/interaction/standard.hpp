@@ -51,6 +51,11 @@ struct NoViscosity {
   double pi(const PairState<D>&, const PairState<D>&, const PairGeometry<D>&) const {
     return 0.0;
   }
+  //! The form Standard's pair loop calls (1/ρ̄_ij given), as MonaghanViscosity has it.
+  template <Dimension D>
+  double pi(const PairState<D>&, const PairState<D>&, const PairGeometry<D>&, double) const {
+    return 0.0;
+  }
 };
 
 //! Artificial heat flux after Noh (1987, J Comput Phys 72) in the SPH form of an artificial
