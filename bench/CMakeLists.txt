@@ -10,3 +10,7 @@ foreach(source IN LISTS HVSPH_BENCH_SOURCES)
   hvsph_target_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
+# The memory benchmark's heap high-water mark (bench/heap_counter.hpp).
+if(TARGET bench_pair_loops)
+  target_sources(bench_pair_loops PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/heap_counter.cpp)
+endif()

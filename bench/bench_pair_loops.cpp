@@ -12,7 +12,9 @@
 // Names: pair_loop/<dim>/<scheme>/n:<particles asked>/eta:<100 η>/threads:<OpenMP threads>;
 // With 2 threads, same_as_1_thread = 1 when the rates equal those of one thread bit for bit.
 // memory/<dim>/<scheme>/n:... reports bytes_per_particle (Solver::memory_bytes / n) after one
-// step, when every buffer of the solver is allocated.
+// step, when every buffer of the solver is allocated, and peak_bytes_per_particle, the heap's
+// high-water mark during that step less what was allocated before the solver (bench/
+// heap_counter.hpp): the first also what a step allocates for a while.
 //   standard          Standard<> = MonaghanViscosity (α 1, β 2) + ArtificialConductivity (α_u 1)
 //   standard-noheat   Standard<MonaghanViscosity, NoHeatFlux>   (heat flux compiled out)
 //   standard-novisc   Standard<NoViscosity, ArtificialConductivity> (viscosity compiled out)
@@ -23,6 +25,7 @@
 #include <string>
 
 #include "common.hpp"
+#include "heap_counter.hpp"
 
 namespace {
 
@@ -67,8 +70,10 @@ void pair_loop(benchmark::State& state, I interaction) {
 template <class D, class I>
 void memory(benchmark::State& state, I interaction) {
   bench::set_threads(state, 1);
+  const std::size_t before = bench::heap::live_bytes();
   auto solver = bench::make_solver<D, I>(static_cast<std::size_t>(state.range(0)),
                                          static_cast<double>(state.range(1)) / 100.0, interaction);
+  bench::heap::reset_peak();
   for (auto _ : state) {
     const auto t0 = bench::Clock::now();
     solver.step();
@@ -78,6 +83,8 @@ void memory(benchmark::State& state, I interaction) {
   state.counters["n"] = n;
   state.counters["pairs_per_particle"] = static_cast<double>(solver.pair_count()) / n;
   state.counters["bytes_per_particle"] = bench::bytes_per_particle(solver);
+  state.counters["peak_bytes_per_particle"] =
+      static_cast<double>(bench::heap::peak_bytes() - before) / n;
 }
 
 template <class D, class I>

@@ -16,10 +16,12 @@
 #include <hvsph/particles.hpp>
 #include <hvsph/solver.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -277,5 +279,23 @@ TEST_CASE("Particles::permute reorders every field consistently") {
     CHECK(p.rho[k] == copy.rho[order[k]]);
     CHECK(p.e[k] == copy.e[order[k]]);
     CHECK(p.id[k] == order[k]);
+  }
+}
+
+TEST_CASE("permute_field: in place, any permutation (cycles of every length, fixed points)") {
+  for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{1000}}) {
+    CAPTURE(n);
+    std::vector<std::uint32_t> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    std::mt19937 random(static_cast<std::uint32_t>(n));
+    const std::size_t fixed = n == 1000 ? 10 : 0;  // fixed points first, then a shuffle
+    std::shuffle(order.begin() + static_cast<std::ptrdiff_t>(fixed), order.end(), random);
+    std::vector<double> field(n);
+    for (std::size_t k = 0; k < n; ++k) field[k] = 0.5 * static_cast<double>(k) + 3.0;
+    const std::vector<double> old = field;
+    hvsph::permute_field(field, order);
+    bool same = true;
+    for (std::size_t k = 0; k < n; ++k) same = same && field[k] == old[order[k]];
+    CHECK(same);
   }
 }

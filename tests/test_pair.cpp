@@ -76,7 +76,7 @@ StateOf<I> state_of(const Particle& q) {
   s.c = q.c;
   if constexpr (I::needs_gradients) {
     s.grad_p = V(q.grad_p);
-    s.grad_v(0, 0) = q.grad_v;
+    s.strain_rate(0, 0) = q.grad_v;
   }
   return s;
 }

@@ -154,7 +154,8 @@ namespace {
 //! Riemann2's kernel-corrected gradients are exact for linear fields (Randles & Libersky 1996,
 //! eq. 23): p = p0 + b·x and v = v0 + A x give ∇p = b and ∇v = A at every particle, whether the
 //! sums run each pair once (CellList) or over both entries (BruteForceSearch), at the free
-//! surface too. The sums gather each pair into both particles, so this checks j's half.
+//! surface too; the solver keeps ∇v's symmetric part ½(A + Aᵀ) (A is not symmetric here). The
+//! sums gather each pair into both particles, so this checks j's half.
 template <class D, class Search>
 void check_linear_fields_exact(int cells) {
   CAPTURE(D::dims);
@@ -174,10 +175,11 @@ void check_linear_fields_exact(int cells) {
   hvsph::Solver<D, hvsph::CubicBSpline, hvsph::Riemann2, hvsph::IdealGas, Search> solver(
       p, {hvsph::IdealGas(gamma)});
   solver.evaluate_rates();
+  const Eigen::Matrix<double, D::dims, D::dims> strain_rate = 0.5 * (slope_v + slope_v.transpose());
   double worst_p = 0.0, worst_v = 0.0;
   for (std::size_t i = 0; i < solver.particles().size(); ++i) {
     worst_p = std::max(worst_p, (solver.pressure_gradient(i) - slope_p).norm() / slope_p.norm());
-    worst_v = std::max(worst_v, (solver.velocity_gradient(i) - slope_v).norm() / slope_v.norm());
+    worst_v = std::max(worst_v, (solver.strain_rate(i) - strain_rate).norm() / strain_rate.norm());
   }
   CHECK(worst_p <= 1e-10);
   CHECK(worst_v <= 1e-10);

@@ -11,12 +11,23 @@
 
 namespace hvsph {
 
-//! Reorders one per-particle field so that new index k holds old entry order[k].
+//! Reorders one per-particle field so that new index k holds old entry order[k] (`order` a
+//! permutation of 0 .. size - 1). In place, cycle by cycle, so that a reorder needs no second
+//! copy of the field (the peak memory of a step); `moved` marks the entries already placed.
 template <class T>
 void permute_field(std::vector<T>& field, std::span<const std::uint32_t> order) {
-  std::vector<T> out(field.size());
-  for (std::size_t k = 0; k < order.size(); ++k) out[k] = field[order[k]];
-  field.swap(out);
+  std::vector<bool> moved(order.size(), false);
+  for (std::size_t start = 0; start < order.size(); ++start) {
+    if (moved[start]) continue;
+    T first = field[start];  // the cycle start → order[start] → … → start
+    std::size_t k = start;
+    for (std::size_t from = order[k]; from != start; k = from, from = order[k]) {
+      field[k] = field[from];
+      moved[k] = true;
+    }
+    field[k] = first;
+    moved[k] = true;
+  }
 }
 
 //! Structure-of-arrays particle storage: one array per field, index i is particle i.
@@ -75,6 +86,19 @@ struct Particles {
     material.push_back(material_index);
     held.push_back(held_state ? 1 : 0);
     id.push_back(static_cast<std::uint32_t>(id.size()));
+  }
+
+  //! Gives back every field's room beyond its size (what growing by add() leaves).
+  void shrink_to_fit() {
+    x.shrink_to_fit();
+    v.shrink_to_fit();
+    m.shrink_to_fit();
+    rho.shrink_to_fit();
+    e.shrink_to_fit();
+    h.shrink_to_fit();
+    material.shrink_to_fit();
+    held.shrink_to_fit();
+    id.shrink_to_fit();
   }
 
   //! Reorders every field so that new index k holds old particle order[k].

@@ -19,6 +19,7 @@
 #include "hvsph/detail/capacity.hpp"
 #include "hvsph/detail/checks.hpp"
 #include "hvsph/detail/openmp.hpp"
+#include "hvsph/detail/symmetric_matrix.hpp"
 #include "hvsph/fault.hpp"
 #include "hvsph/interaction/pair.hpp"
 #include "hvsph/neighbour/cell_list.hpp"
@@ -169,6 +170,7 @@ class Solver {
  public:
   using Vector = typename D::Vector;
   using Matrix = Eigen::Matrix<double, D::dims, D::dims>;
+  using SymmetricMatrix = detail::PackedSymmetric<D::dims>;
   using State = typename I::template State<D>;
   using Dim = D;           //!< the policies, for code that restores a solver (io/checkpoint.hpp)
   using Eos = E;
@@ -182,6 +184,7 @@ class Solver {
         settings_(settings) {
     settings_.validate();
     check_inputs();
+    particles_.shrink_to_fit();  // a reorder permutes in place: no room left from the adds
     update_smoothing_lengths();
     build_search();
     reorder();
@@ -201,6 +204,7 @@ class Solver {
         settings_(settings) {
     settings_.validate();
     check_inputs();
+    particles_.shrink_to_fit();  // a reorder permutes in place: no room left from the adds
     const std::size_t n = particles_.size();
     detail::require(state.next_order.size() == n, "Solver (restore)", "state.next_order.size()",
                     "== particles.x.size() = " + std::to_string(n), state.next_order.size());
@@ -315,7 +319,7 @@ class Solver {
                         bytes(p.h) + bytes(p.material) + bytes(p.held) + bytes(p.id);
     total += bytes(rates_.drho) + bytes(rates_.dv) + bytes(rates_.de);
     total += bytes(pressure_) + bytes(sound_speed_) + bytes(signal_) + bytes(grad_p_) +
-             bytes(grad_v_) + bytes(correction_) + bytes(inverse_density_) + bytes(inverse_h_) +
+             bytes(strain_rate_) + bytes(inverse_density_) + bytes(inverse_h_) +
              bytes(gradient_scale_) + bytes(kernel_mass_) + bytes(pair_weight_) + bytes(x0_) +
              bytes(v0_) + bytes(rho0_) + bytes(e0_);
     total += bytes(ghost_of_) + bytes(search_x_) + bytes(search_h_);
@@ -337,17 +341,18 @@ class Solver {
   //! Sound speed of particle i from its material's EOS.
   double sound_speed(std::size_t i) const { return eos_state(i).sound_speed; }
 
-  //! The kernel-corrected ∇p and ∇v ((∇v)_ab = ∂v_a/∂x_b) of particle i as the last rate
-  //! evaluation computed them (interactions with a gradient pass only).
+  //! The kernel-corrected ∇p and the symmetric part ½(∇v + ∇vᵀ) of the kernel-corrected ∇v
+  //! ((∇v)_ab = ∂v_a/∂x_b; the strain rate, all that the reconstruction reads) of particle i, as
+  //! the last rate evaluation computed them (interactions with a gradient pass only).
   const Vector& pressure_gradient(std::size_t i) const
     requires(I::needs_gradients)
   {
     return grad_p_.at(i);
   }
-  const Matrix& velocity_gradient(std::size_t i) const
+  Matrix strain_rate(std::size_t i) const
     requires(I::needs_gradients)
   {
-    return grad_v_.at(i);
+    return detail::unpack<D::dims>(strain_rate_.at(i));
   }
 
   //! Semi-discrete rates of the current state (also fills the stable time step).
@@ -572,6 +577,15 @@ class Solver {
       const double reach = K::support * std::max(particles_.h[i], h_axis);
       if (std::abs(particles_.x[i][D::radial]) < reach) ghost_of_.push_back(static_cast<std::uint32_t>(i));
     }
+    // Room for the ghosts first (a little more, for the next builds): growing by push_back
+    // would hold two copies for a while.
+    const std::size_t total = n + ghost_of_.size();
+    if (search_x_.capacity() < total || search_h_.capacity() < total) {
+      std::vector<Vector>().swap(search_x_);
+      std::vector<double>().swap(search_h_);
+      search_x_.reserve(total + total / 64);
+      search_h_.reserve(total + total / 64);
+    }
     search_x_.assign(particles_.x.begin(), particles_.x.end());
     search_h_.assign(particles_.h.begin(), particles_.h.end());
     for (const std::uint32_t i : ghost_of_) {
@@ -652,7 +666,7 @@ class Solver {
     s.c = sound_speed_[i];
     if constexpr (I::needs_gradients) {
       s.grad_p = grad_p_[i];
-      s.grad_v = grad_v_[i];
+      s.strain_rate = detail::unpack<D::dims>(strain_rate_[i]);
     }
     return s;
   }
@@ -664,7 +678,7 @@ class Solver {
     if constexpr (I::needs_gradients) {
       s.grad_p = D::mirror(s.grad_p);
       const Matrix reflect = D::mirror(Vector::Ones()).asDiagonal();
-      s.grad_v = reflect * s.grad_v * reflect;
+      s.strain_rate = reflect * s.strain_rate * reflect;
     }
     return s;
   }
@@ -725,6 +739,12 @@ class Solver {
     const std::size_t n = particles_.size();
     if (rebuild_neighbours) {
       update_smoothing_lengths();
+      if constexpr (I::needs_gradients) {
+        // The build's sorted copies (CellList) need room for a while; the last evaluation's
+        // gradients, which compute_gradients() sums anew, give it back (the peak of a step).
+        std::vector<Vector>().swap(grad_p_);
+        std::vector<SymmetricMatrix>().swap(strain_rate_);
+      }
       build_search();
     }
     update_kernel_factors();
@@ -921,20 +941,16 @@ class Solver {
 
   //! Kernel-corrected SPH gradients of p and v, exact for linear fields:
   //! ∇q_i = (Σ_j V_j (q_j - q_i) ⊗ ∇_i W_ij) M_i⁻¹, M_i = Σ_j V_j (x_j - x_i) ⊗ ∇_i W_ij
-  //! (Randles & Libersky 1996, Comput Methods Appl Mech Eng 139, eq. 23).
+  //! (Randles & Libersky 1996, Comput Methods Appl Mech Eng 139, eq. 23). Of ∇v only its
+  //! symmetric part is kept (strain_rate_), which is all the reconstruction reads.
   void compute_gradients() {
     if constexpr (symmetric_pass) compute_gradients_each_pair_once();
     else compute_gradients_per_particle();
   }
 
-  //! The M_i of compute_gradients, symmetric ((x_j - x_i) ⊗ ∇_i W_ij = -r W' e_ij ⊗ e_ij): its
-  //! upper triangle, row by row.
-  using SymmetricMatrix = Eigen::Matrix<double, D::dims*(D::dims + 1) / 2, 1>;
-
-  //! ∇p_i and ∇v_i from the sums gp = Σ V_j (p_j - p_i) ∇_i W_ij, gv = Σ V_j (v_j - v_i) ⊗ ∇_i W_ij
-  //! and M_i (Randles & Libersky 1996, eq. 23); where M_i is singular (too few neighbours to fit
-  //! a gradient), zero: first order at that particle.
-  void set_corrected_gradients(std::size_t i, const Matrix& m, const Vector& gp, const Matrix& gv) {
+  //! M_i⁻¹ of compute_gradients, or zero where M_i is singular (too few neighbours to fit a
+  //! gradient): then the gradients are zero, first order at that particle.
+  static Matrix correction_inverse(const Matrix& m) {
     Matrix inverse = Matrix::Zero();
     bool invertible = false;
     if constexpr (D::dims == 1) {
@@ -944,55 +960,96 @@ class Solver {
       double determinant = 0.0;
       m.computeInverseAndDetWithCheck(inverse, determinant, invertible, 1e-12 * m.norm());
     }
-    grad_p_[i] = invertible ? Vector(inverse.transpose() * gp) : Vector::Zero();
-    grad_v_[i] = invertible ? Matrix(gv * inverse) : Matrix::Zero();
+    return invertible ? inverse : Matrix::Zero();
   }
 
-  //! compute_gradients in Cartesian geometry, each pair once for both particles. Seen from j the
-  //! pair's terms are i's with the volumes swapped: (x_i - x_j) ⊗ ∇_j W_ji = (x_j - x_i) ⊗ ∇_i W_ij,
-  //! (q_i - q_j) ∇_j W_ji = (q_j - q_i) ∇_i W_ij. The sums gather in grad_p_, grad_v_ and
-  //! correction_, in the blocks of the pair pass (the same bits for any thread count).
+  //! Where the symmetric gradient pass keeps M_i and then M_i⁻¹ (symmetric, packed): in the
+  //! rate and signal arrays, which nothing reads between the evaluation's start and the pair
+  //! pass that overwrites them (compute_rates); 48 bytes a particle in 3D that need no array of
+  //! their own. The first dims components are rates_.dv[i], the others rates_.drho[i],
+  //! rates_.de[i] and signal_[i].
+  SymmetricMatrix correction(std::size_t i) const {
+    constexpr int beyond_dv = SymmetricMatrix::SizeAtCompileTime - D::dims;
+    static_assert(beyond_dv <= 3, "the rate and signal arrays hold the packed matrix");
+    SymmetricMatrix m;
+    m.template head<D::dims>() = rates_.dv[i];
+    if constexpr (beyond_dv > 0) m[D::dims] = rates_.drho[i];
+    if constexpr (beyond_dv > 1) m[D::dims + 1] = rates_.de[i];
+    if constexpr (beyond_dv > 2) m[D::dims + 2] = signal_[i];
+    return m;
+  }
+  void set_correction(std::size_t i, const SymmetricMatrix& m) {
+    constexpr int beyond_dv = SymmetricMatrix::SizeAtCompileTime - D::dims;
+    rates_.dv[i] = m.template head<D::dims>();
+    if constexpr (beyond_dv > 0) rates_.drho[i] = m[D::dims];
+    if constexpr (beyond_dv > 1) rates_.de[i] = m[D::dims + 1];
+    if constexpr (beyond_dv > 2) signal_[i] = m[D::dims + 2];
+  }
+  void add_to_correction(std::size_t i, const SymmetricMatrix& m) {
+    set_correction(i, correction(i) + m);
+  }
+
+  //! compute_gradients in Cartesian geometry, each pair once for both particles, in the blocks
+  //! of the pair pass (the same bits for any thread count). Seen from j the pair's terms are
+  //! i's with the volumes swapped: (x_i - x_j) ⊗ ∇_j W_ji = (x_j - x_i) ⊗ ∇_i W_ij and
+  //! (q_i - q_j) ∇_j W_ji = (q_j - q_i) ∇_i W_ij. Two passes: M_i, inverted; then the sums with
+  //! M_i⁻¹ applied to each term (the sums are linear in it), so that only ∇p and the symmetric
+  //! part of ∇v are summed, not the whole ∇v.
   void compute_gradients_each_pair_once() {
     const std::size_t n = particles_.size();
-    grad_p_.assign(n, Vector::Zero());
-    grad_v_.assign(n, Matrix::Zero());
-    correction_.assign(n, SymmetricMatrix::Zero());
+    rates_.resize(n);  // zero: the sums of M (correction)
+    signal_.assign(n, 0.0);
     for_each_owner_in_blocks([this](std::size_t i, NeighbourBuffer& buffer) {
-      const double volume_i = D::volume(particles_.m[i], particles_.rho[i], particles_.x[i]);
+      const double volume_i = particles_.m[i] * inverse_density_[i];  // Cartesian m/ρ
+      SymmetricMatrix sum = SymmetricMatrix::Zero();
       PairGeometry<D> g;
       for (const std::uint32_t j : owned_neighbours_of(i, buffer)) {
         if (!geometry(i, j, g)) continue;
-        const double volume_j = D::volume(particles_.m[j], particles_.rho[j], particles_.x[j]);
-        const Vector grad_w = -g.dwdr * g.e_ij;  // ∇_i W_ij
-        SymmetricMatrix outer;
-        for (int a = 0, k = 0; a < D::dims; ++a) {
-          for (int b = a; b < D::dims; ++b, ++k) outer[k] = g.r * g.e_ij[a] * grad_w[b];
-        }
-        const Vector pressure_term = (pressure_[j] - pressure_[i]) * grad_w;
-        const Matrix velocity_term = (particles_.v[j] - particles_.v[i]) * grad_w.transpose();
-        correction_[i] += volume_j * outer;
-        grad_p_[i] += volume_j * pressure_term;
-        grad_v_[i] += volume_j * velocity_term;
-        correction_[j] += volume_i * outer;
-        grad_p_[j] += volume_i * pressure_term;
-        grad_v_[j] += volume_i * velocity_term;
+        const double volume_j = particles_.m[j] * inverse_density_[j];
+        // (x_j - x_i) ⊗ ∇_i W_ij = -r W' e_ij ⊗ e_ij
+        const SymmetricMatrix outer = detail::symmetric_outer<D::dims>(g.e_ij, -(g.r * g.dwdr) * g.e_ij);
+        sum += volume_j * outer;
+        add_to_correction(j, volume_i * outer);
       }
+      add_to_correction(i, sum);
     });
     HVSPH_PARALLEL_FOR
     for (std::size_t i = 0; i < n; ++i) {
-      Matrix m;
-      for (int a = 0, k = 0; a < D::dims; ++a) {
-        for (int b = a; b < D::dims; ++b, ++k) m(a, b) = m(b, a) = correction_[i][k];
-      }
-      set_corrected_gradients(i, m, Vector(grad_p_[i]), Matrix(grad_v_[i]));
+      const SymmetricMatrix inverse =
+          detail::symmetric_part<D::dims>(correction_inverse(detail::unpack<D::dims>(correction(i))));
+      set_correction(i, inverse);
     }
+    grad_p_.assign(n, Vector::Zero());
+    strain_rate_.assign(n, SymmetricMatrix::Zero());
+    for_each_owner_in_blocks([this](std::size_t i, NeighbourBuffer& buffer) {
+      const double volume_i = particles_.m[i] * inverse_density_[i];  // Cartesian m/ρ
+      const Matrix inverse_i = detail::unpack<D::dims>(correction(i));
+      Vector sum_p = Vector::Zero();
+      SymmetricMatrix sum_v = SymmetricMatrix::Zero();
+      PairGeometry<D> g;
+      for (const std::uint32_t j : owned_neighbours_of(i, buffer)) {
+        if (!geometry(i, j, g)) continue;
+        const double volume_j = particles_.m[j] * inverse_density_[j];
+        const Vector grad_w = -g.dwdr * g.e_ij;  // ∇_i W_ij
+        const Vector w_i = volume_j * (inverse_i * grad_w);
+        const Vector w_j = volume_i * (detail::unpack<D::dims>(correction(j)) * grad_w);
+        const double dp = pressure_[j] - pressure_[i];
+        const Vector dv = particles_.v[j] - particles_.v[i];
+        sum_p += dp * w_i;
+        sum_v += detail::symmetric_outer<D::dims>(dv, w_i);
+        grad_p_[j] += dp * w_j;
+        strain_rate_[j] += detail::symmetric_outer<D::dims>(dv, w_j);
+      }
+      grad_p_[i] += sum_p;
+      strain_rate_[i] += sum_v;
+    });
   }
 
   //! compute_gradients as a gather over each particle's neighbours and axis ghosts (RZ).
   void compute_gradients_per_particle() {
     const std::size_t n = particles_.size();
     grad_p_.resize(n);
-    grad_v_.resize(n);
+    strain_rate_.resize(n);
     HVSPH_PRAGMA(omp parallel)
     {  // one decoding buffer per thread
       NeighbourBuffer buffer;
@@ -1012,7 +1069,9 @@ class Solver {
           gp += (volume * (pressure_[k] - pressure_[i])) * grad_w;
           gv += volume * (v_j - particles_.v[i]) * grad_w.transpose();
         }
-        set_corrected_gradients(i, m, gp, gv);
+        const Matrix inverse = correction_inverse(m);
+        grad_p_[i] = inverse.transpose() * gp;
+        strain_rate_[i] = detail::symmetric_part<D::dims>(gv * inverse);
       }
     }
   }
@@ -1246,9 +1305,8 @@ class Solver {
   std::vector<double> inverse_density_;  //!< 1/ρ of each particle (compute_rates)
   std::vector<double> inverse_h_, gradient_scale_;  //!< per neighbour index (update_kernel_factors)
   std::vector<double> kernel_mass_, pair_weight_;   //!< RZ only: planar mass, pair weight
-  std::vector<Vector> grad_p_;
-  std::vector<Matrix> grad_v_;
-  std::vector<SymmetricMatrix> correction_;  //!< M_i of the symmetric gradient pass
+  std::vector<Vector> grad_p_;                   //!< ∇p (compute_gradients)
+  std::vector<SymmetricMatrix> strain_rate_;     //!< ½(∇v + ∇vᵀ) (compute_gradients)
   std::vector<Vector> x0_, v0_;
   std::vector<double> rho0_, e0_;
   std::vector<std::uint32_t> ghost_of_;  //!< axis ghosts: their source particles

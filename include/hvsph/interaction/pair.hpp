@@ -29,7 +29,9 @@ struct PairStateWithGradients : PairState<D> {
   using Vector = typename D::Vector;
   using Matrix = Eigen::Matrix<double, D::dims, D::dims>;
   Vector grad_p = Vector::Zero();
-  Matrix grad_v = Matrix::Zero();  //!< (∇v)_ab = ∂v_a/∂x_b
+  //! ½(∇v + ∇vᵀ), (∇v)_ab = ∂v_a/∂x_b: the symmetric part of ∇v is all that a reconstruction
+  //! along the pair, e·∇v·e, reads.
+  Matrix strain_rate = Matrix::Zero();
 };
 
 //! Geometry of the pair (i, j) as the solver hands it to an interaction.

@@ -97,8 +97,8 @@ struct RiemannContact {
       const double dp = 0.5 * (p_j - p_i), du = 0.5 * (u_j - u_i);
       p_i += van_leer_limit(half_r * i.grad_p.dot(g.e_ij), dp);
       p_j -= van_leer_limit(half_r * j.grad_p.dot(g.e_ij), dp);
-      u_i += van_leer_limit(half_r * g.e_ij.dot(i.grad_v * g.e_ij), du);
-      u_j -= van_leer_limit(half_r * g.e_ij.dot(j.grad_v * g.e_ij), du);
+      u_i += van_leer_limit(half_r * g.e_ij.dot(i.strain_rate * g.e_ij), du);
+      u_j -= van_leer_limit(half_r * g.e_ij.dot(j.strain_rate * g.e_ij), du);
     }
     return acoustic_contact(u_i, p_i, i.rho * i.c, u_j, p_j, j.rho * j.c);
   }
