@@ -319,9 +319,13 @@ for dim in ("3d", "rz", "1d"):
     for scheme in SCHEMES:
         k = f"memory/{dim}/{scheme}/n:100000/eta:120"
         v = get(PAIRS, k, "bytes_per_particle")
+        peak = get(PAIRS, k, "peak_bytes_per_particle")
         ppp = get(PAIRS, k, "pairs_per_particle")
+        # kept: the arrays a solver holds between steps; peak: the heap's high-water mark during
+        # a step (the verdict's figure where the benchmark measured it)
+        measured = fmt(v, 4, " B") if peak is None else f"{fmt(v, 4, ' B')} kept, {fmt(peak, 4, ' B')} peak"
         row("memory", f"{dim} {scheme}, n = 10^5 after one step ({fmt(ppp)} pairs/particle)",
-            fmt(v, 4, " B"), "≤ 400 B/particle", verdict(v, 400, at_least=False))
+            measured, "≤ 400 B/particle", verdict(v if peak is None else max(v, peak), 400, at_least=False))
 for scheme in ("standard", "riemann"):
     for eta in (120, 144):
         k = f"step/{scheme}/n:1000000/eta:{eta}/threads:1"
