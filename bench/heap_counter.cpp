@@ -13,7 +13,8 @@ std::atomic<std::size_t> peak{0};
 
 void* counted(void* p) {
   if (p == nullptr) throw std::bad_alloc();
-  const std::size_t now = live.fetch_add(malloc_usable_size(p)) + malloc_usable_size(p);
+  const std::size_t size = malloc_usable_size(p);
+  const std::size_t now = live.fetch_add(size) + size;
   std::size_t high = peak.load();
   while (now > high && !peak.compare_exchange_weak(high, now)) {
   }

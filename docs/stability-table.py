@@ -4,6 +4,7 @@ docs/stability.md from the MESSAGE lines of test_stability_1d, for the interacti
 hand-written notes column is kept. Usage:
   ctest --test-dir <build> -R test_stability_1d -V | grep 'MESSAGE: |' > rows.txt
   python3 docs/stability-table.py rows.txt docs/stability.md riemann2 riemann2-kc
+The MESSAGE lines of the other stability files (`ctest -L stability -V`) are passed over.
 """
 import sys
 
@@ -21,6 +22,8 @@ def rows_of(messages):
     rows = {}
     for line in open(messages):
         cells = [c.strip() for c in line.split("MESSAGE:", 1)[1].strip().strip("|").split("|")]
+        if len(cells) < 9 or cells[2] not in ("ssp_rk2", "leapfrog"):
+            continue  # a row of another stability file (Mie-Grüneisen, Noh/Sedov)
         case, interaction, integrator, n, l1, energy, momentum, steps, wall = cells[:9]
         if l1 == "FAILED":
             values = [n, "**fails**", "", "", steps, "%.2f" % float(wall)]
