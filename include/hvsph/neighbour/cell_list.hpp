@@ -285,28 +285,37 @@ class CellList {
         const double hi = h[i];
         const double reach = support * hi;
         const double reach2 = reach * reach;
+        const auto self = static_cast<std::uint32_t>(i);
+        // i and x_i as plain locals: through the lambda's references the compiler reloaded them
+        // for every candidate
+        std::array<double, D::dims> x_of_i{};
+        for (int d = 0; d < D::dims; ++d) x_of_i[static_cast<std::size_t>(d)] = xi[d];
         visit_rows(xi, reach, [&](std::uint64_t first_cell, std::uint64_t last_cell) {
           const std::uint32_t k_begin = cell_start_[first_cell], k_end = cell_start_[last_cell + 1];
           block_candidates += k_end - k_begin;
           if (found.size() < count + (k_end - k_begin)) {
             found.resize(std::max<std::size_t>(2 * found.size(), count + (k_end - k_begin)));
           }
-          // A branch-free compaction of the candidates within reach.
+          // A branch-free compaction of the candidates within reach (r2 summed from its first
+          // term, the same bits as from 0).
+          std::uint32_t* const out = found.data();
           for (std::uint32_t k = k_begin; k < k_end; ++k) {
-            double r2 = 0.0;
-            for (std::size_t d = 0; d < static_cast<std::size_t>(D::dims); ++d) {
-              const double delta = sorted_x[d][k] - xi[static_cast<Eigen::Index>(d)];
+            const double first = sorted_x[0][k] - x_of_i[0];
+            double r2 = first * first;
+            for (std::size_t d = 1; d < static_cast<std::size_t>(D::dims); ++d) {
+              const double delta = sorted_x[d][k] - x_of_i[d];
               r2 += delta * delta;
             }
-            found[count] = order[k];
+            const std::uint32_t j = order[k];
+            const double hj = sorted_h[k];
+            out[count] = j;
             if constexpr (pairs_once) {  // i lists (i, j) if h_j < h_i, or h_j = h_i and j > i
-              count += (static_cast<std::size_t>(sorted_h[k] < hi) |
-                        (static_cast<std::size_t>(sorted_h[k] == hi) &
-                         static_cast<std::size_t>(order[k] > i))) &
+              count += (static_cast<std::size_t>(hj < hi) |
+                        (static_cast<std::size_t>(hj == hi) & static_cast<std::size_t>(j > self))) &
                        static_cast<std::size_t>(r2 < reach2);
             } else {
-              count += static_cast<std::size_t>(sorted_h[k] <= hi) &
-                       static_cast<std::size_t>(r2 < reach2) & static_cast<std::size_t>(order[k] != i);
+              count += static_cast<std::size_t>(hj <= hi) & static_cast<std::size_t>(r2 < reach2) &
+                       static_cast<std::size_t>(j != self);
             }
           }
         });
