@@ -262,6 +262,14 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
     list(APPEND hvsph_run_tests hvsph_run_cli_bad_${name})
   endforeach()
 
+  # A known limit (docs/stability.md): a gas sphere expanding into vacuum in 3D stops with a
+  # non-positive continuity density; the fault names it and the last good state is written.
+  add_test(NAME hvsph_run_cli_fault_gas_sphere_vacuum
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=fault
+      -DSCENE=${hvsph_scenes}/gas-sphere-vacuum.json -DDIR=${hvsph_run_out}/fault_gas_sphere
+      "-DEXPECT=non-positive or non-finite rho" -P ${hvsph_run_check})
+  list(APPEND hvsph_run_tests hvsph_run_cli_fault_gas_sphere_vacuum)
+
   # Bad options with a good scene, each "<name>@<arguments>@<text>".
   foreach(entry "restart_missing@--restart|/nonexistent/checkpoint_0000.ckp@--restart: '/nonexistent/checkpoint_0000.ckp' does not exist"
       "coarsen_0@--coarsen|0@--coarsen: must be > 0, got 0"

@@ -10,6 +10,8 @@
 #           are the same bit for bit.
 # threads:  the scene (ARGS) with --threads 1, then --threads 2: the same FINAL snapshot.
 # existing: a second run into DIR exits 2 and leaves summary.json as it was.
+# fault:    the run blows up: exit 1, stderr names the step, the particle and every text of
+#           -DEXPECT=<t1|t2|...>; DIR/last_good.vtu holds the last good state, no summary.json.
 # setup:    the scene (ARGS) runs with the compiled scheme -DSCHEME=<name>; the summary has
 #           -DKEY=<sedov|noh> with its exact values, the mass budget holds to 1e-12 and every
 #           snapshot of the series exists.
@@ -26,6 +28,14 @@ if(MODE STREQUAL "bad")
   if(EXISTS "${DIR}")
     message(FATAL_ERROR "a rejected scene created ${DIR}\n${shown}")
   endif()
+  message(STATUS "${err}")
+  return()
+endif()
+
+if(MODE STREQUAL "fault")
+  run_program("${SCENE}" --quiet --output-dir "${DIR}")
+  string(REPLACE "|" ";" expected "${EXPECT}")
+  expect_fault("${DIR}" ${expected})
   message(STATUS "${err}")
   return()
 endif()

@@ -1,8 +1,8 @@
 # Shared by the check_*_cli.cmake scripts: requires -D<var> for each of REQUIRED_VARS, splits
 # -DARGS=a|b|c into `args`, and defines run_program(...), which runs PROGRAM with args and its
 # own arguments into rc / out / err, with `shown` a readable account of the run for messages,
-# and expect_refused([text...]), the check of a bad command line: exit 2 and OPTION (or the
-# texts given) named on stderr.
+# expect_refused([text...]), the check of a bad command line: exit 2 and OPTION (or the
+# texts given) named on stderr, and expect_fault(dir [text...]), the check of a run that blew up.
 foreach(var ${REQUIRED_VARS})
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "${CHECK_NAME}: -D${var}=... is required")
@@ -40,4 +40,27 @@ macro(expect_refused)
       message(FATAL_ERROR "stderr does not name ${_text}:\n${shown}")
     endif()
   endforeach()
+endmacro()
+
+# After run_program(): the run blew up, exit 1 with the step, the particle, the time-step limits,
+# the last good state's file and each of the texts given on stderr; dir/last_good.vtu is a
+# complete VTK file and no summary.json was written.
+macro(expect_fault _fault_dir)
+  if(NOT rc EQUAL 1)
+    message(FATAL_ERROR "expected exit 1 for a run that blows up, got ${rc}\n${shown}")
+  endif()
+  foreach(_text "step " "particle id " "limit" "last_good.vtu" ${ARGN})
+    string(FIND "${err}" "${_text}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "stderr lacks '${_text}':\n${shown}")
+    endif()
+  endforeach()
+  if(NOT EXISTS "${_fault_dir}/last_good.vtu" OR EXISTS "${_fault_dir}/summary.json")
+    message(FATAL_ERROR "expected ${_fault_dir}/last_good.vtu and no summary.json:\n${shown}")
+  endif()
+  file(READ "${_fault_dir}/last_good.vtu" _vtu)
+  string(FIND "${_vtu}" "</VTKFile>" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${_fault_dir}/last_good.vtu is not a complete VTK file")
+  endif()
 endmacro()
