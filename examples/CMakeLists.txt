@@ -264,6 +264,7 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
 
   # A known limit (docs/stability.md): a gas sphere expanding into vacuum in 3D stops with a
   # non-positive continuity density; the fault names it and the last good state is written.
+  # Once the limit is mended, this check of the runner's fault path needs a run made to fail.
   add_test(NAME hvsph_run_cli_fault_gas_sphere_vacuum
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=fault
       -DSCENE=${hvsph_scenes}/gas-sphere-vacuum.json -DDIR=${hvsph_run_out}/fault_gas_sphere

@@ -281,15 +281,11 @@ class CellList {
       for (std::size_t d = 0; d < static_cast<std::size_t>(D::dims); ++d) sorted_x[d] = sorted_x_[d].data();
       for (std::size_t i = begin; i < end; ++i) {
         std::size_t count = 0;
-        const Vector& xi = x[i];
+        const Vector xi = x[i];  // a copy: fewer instructions in the scan than through x[i]
         const double hi = h[i];
         const double reach = support * hi;
         const double reach2 = reach * reach;
-        const auto self = static_cast<std::uint32_t>(i);
-        // i and x_i as plain locals: through the lambda's references the compiler reloaded them
-        // for every candidate
-        std::array<double, D::dims> x_of_i{};
-        for (int d = 0; d < D::dims; ++d) x_of_i[static_cast<std::size_t>(d)] = xi[d];
+        const auto self = static_cast<std::uint32_t>(i);  // the lambda reloaded i per candidate
         visit_rows(xi, reach, [&](std::uint64_t first_cell, std::uint64_t last_cell) {
           const std::uint32_t k_begin = cell_start_[first_cell], k_end = cell_start_[last_cell + 1];
           block_candidates += k_end - k_begin;
@@ -300,10 +296,10 @@ class CellList {
           // term, the same bits as from 0).
           std::uint32_t* const out = found.data();
           for (std::uint32_t k = k_begin; k < k_end; ++k) {
-            const double first = sorted_x[0][k] - x_of_i[0];
+            const double first = sorted_x[0][k] - xi[0];
             double r2 = first * first;
             for (std::size_t d = 1; d < static_cast<std::size_t>(D::dims); ++d) {
-              const double delta = sorted_x[d][k] - x_of_i[d];
+              const double delta = sorted_x[d][k] - xi[static_cast<Eigen::Index>(d)];
               r2 += delta * delta;
             }
             const std::uint32_t j = order[k];
