@@ -281,7 +281,8 @@ class CellList {
       for (std::size_t d = 0; d < static_cast<std::size_t>(D::dims); ++d) sorted_x[d] = sorted_x_[d].data();
       for (std::size_t i = begin; i < end; ++i) {
         std::size_t count = 0;
-        const Vector xi = x[i];  // a copy: fewer instructions in the scan than through x[i]
+        // a copy on purpose: the scan below executes fewer instructions than through x[i]
+        const Vector xi = x[i];  // NOLINT(performance-unnecessary-copy-initialization)
         const double hi = h[i];
         const double reach = support * hi;
         const double reach2 = reach * reach;
