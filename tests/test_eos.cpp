@@ -1,5 +1,5 @@
 // Tests for the equations of state: hvsph::IdealGas (Toro 2009 eq. 1.9, 3.6) and
-// hvsph::MieGruneisen (seed eq. 18 on the linear U_s = c0 + s u_p Hugoniot; physics.md §1-2).
+// hvsph::MieGruneisen (seed eq. 18 on the linear U_s = c0 + s u_p Hugoniot; docs/physics.md §1-2).
 // Units of the Mie-Grüneisen cases: g/cm³, km/s, GPa, MJ/kg (a consistent set: ρ c² in GPa).
 #include <doctest/doctest.h>
 
@@ -25,7 +25,7 @@ static_assert(hvsph::EquationOfState<MieGruneisen>);
 
 namespace {
 
-// Al 6061-T6 (Steinberg 1996; physics.md §2).
+// Al 6061-T6 (Steinberg 1996; docs/physics.md §2).
 constexpr double rho0 = 2.703, c0 = 5.24, s_al = 1.40, gamma0 = 1.97;
 
 MieGruneisen al6061(double p_min = -std::numeric_limits<double>::infinity()) {
@@ -34,7 +34,7 @@ MieGruneisen al6061(double p_min = -std::numeric_limits<double>::infinity()) {
 
 bool rel_close(double a, double b, double rel) { return std::abs(a - b) <= rel * std::abs(b); }
 
-//! c² from central differences of p: (∂p/∂ρ)_e + p/ρ² (∂p/∂e)_ρ (physics.md §1). Steps are
+//! c² from central differences of p: (∂p/∂ρ)_e + p/ρ² (∂p/∂e)_ρ (docs/physics.md §1). Steps are
 //! relative, δρ = 1e-5 ρ and δe = 1e-5 (|e| + e_scale); for a smooth p the truncation is
 //! O(δ²) ≈ 1e-10 relative and the round-off ε·p/δ ≈ 1e-11 relative to ρ c².
 template <class Eos>
@@ -49,7 +49,7 @@ double fd_sound_speed_squared(const Eos& eos, double rho, double e, double e_sca
   return dp_drho + p / (rho * rho) * dp_de;
 }
 
-//! (∂p/∂ρ)_e as the library sees it, recovered from its c²: c² - p Γ0 ρ0/ρ² (physics.md §1).
+//! (∂p/∂ρ)_e as the library sees it, recovered from its c²: c² - p Γ0 ρ0/ρ² (docs/physics.md §1).
 double library_dp_drho(const MieGruneisen& eos, double rho, double e) {
   const hvsph::EosState st = eos.state(rho, e);
   return st.sound_speed * st.sound_speed - st.pressure * eos.gamma0 * eos.rho0 / (rho * rho);
@@ -139,7 +139,7 @@ TEST_CASE("MieGruneisen: on the Hugoniot p = rho0 U_s u_p (Rankine-Hugoniot stat
   }
 }
 
-TEST_CASE("MieGruneisen: symmetric 6061-T6 impact at 1 km/s (physics.md §2)") {
+TEST_CASE("MieGruneisen: symmetric 6061-T6 impact at 1 km/s (docs/physics.md §2)") {
   const MieGruneisen eos = al6061();
   const double v_impact = 1.0;
   const double u_p = 0.5 * v_impact;
@@ -256,7 +256,7 @@ TEST_CASE("MieGruneisen: p(rho) finite and increasing up to and past 0.9/s (no p
 }
 
 TEST_CASE("MieGruneisen: tensile cut-off p >= p_min; sound speed unaffected") {
-  const double p_min = -1.2;  // GPa, typical hydrodynamic tensile limit (physics.md §2)
+  const double p_min = -1.2;  // GPa, typical hydrodynamic tensile limit (docs/physics.md §2)
   const MieGruneisen cut = al6061(p_min);
   const MieGruneisen raw = al6061();
   int clamped = 0;

@@ -1,9 +1,9 @@
 // ctest-labels: unit acceptance
 // Planar plate impact. Unit: the exact impact of analysis/hugoniot.hpp, symmetric 6061-T6 at
-// 1 km/s against physics reference §2 (p = 8.03 GPa, U_s = 5.94 km/s, ρ = 2.951 g/cm³); steel on
+// 1 km/s against docs/physics.md §2 (p = 8.03 GPa, U_s = 5.94 km/s, ρ = 2.951 g/cm³); steel on
 // aluminium with equal pressure and balanced mass and momentum fluxes across both shocks (and the
 // mirror impact); the target's free-surface velocity from the release isentrope within 1 % of
-// 2 u_p at 1 km/s and above it at 6.7 km/s (about 1.03 V, physics reference §5); the inputs are
+// 2 u_p at 1 km/s and above it at 6.7 km/s (about 1.03 V, docs/physics.md §5); the inputs are
 // validated. Acceptance: scene/plate_impact.hpp runs 6061-T6 on 6061-T6 at 1 and 6.7 km/s with
 // the standard and the riemann interactions (400 target particles, h = 1.45 m/ρ): plateau
 // pressure, particle velocity, shock speed and free-surface velocity within 2 % of the exact
@@ -71,7 +71,7 @@ const PlateImpactResult& acceptance_run(const std::string& interaction, double v
 
 }  // namespace
 
-TEST_CASE("planar_impact: symmetric 6061-T6 at 1 km/s matches physics reference §2") {
+TEST_CASE("planar_impact: symmetric 6061-T6 at 1 km/s matches docs/physics.md §2") {
   const PlanarImpact x = planar_impact(al6061(), al6061(), 1.0);
   CHECK(x.interface_velocity == doctest::Approx(0.5).epsilon(1e-12));  // u_p = V/2
   CHECK(std::abs(x.pressure - 8.03) < 0.005);                          // 8.0279 GPa
@@ -125,7 +125,7 @@ TEST_CASE("planar_impact: free-surface velocity against the 2 u_p approximation"
 
   const PlanarImpact fast = planar_impact(al6061(), al6061(), 6.7);
   CHECK(fast.free_surface_velocity > 1.01 * fast.free_surface_velocity_doubling);
-  CHECK(std::abs(fast.free_surface_velocity / 6.7 - 1.03) < 0.01);  // physics reference §5
+  CHECK(std::abs(fast.free_surface_velocity / 6.7 - 1.03) < 0.01);  // docs/physics.md §5
 
   // The release ends at p = 0 below ρ0 (the shock left heat behind) and has converged in steps.
   const hvsph::MieGruneisen eos = al6061().eos();

@@ -2,7 +2,7 @@
 // Acceptance runs of the shock-tube scene (scene/shock_tube_run.hpp) against the exact
 // Riemann solution (Toro 2009 ch. 4): Sod's tube at 1000 particles, L1(ρ) within the
 // project's acceptance targets and total energy conserved; the seed's own tube (γ = 3,
-// 0.3 | 0.1 GPa reading, physics.md §4) at 1600 particles, star-state pressure plateau.
+// 0.3 | 0.1 GPa reading, docs/physics.md §4) at 1600 particles, star-state pressure plateau.
 #include <doctest/doctest.h>
 
 #ifdef _OPENMP
@@ -91,7 +91,7 @@ TEST_CASE_TEMPLATE("seed tube (gamma 3, 0.3 | 0.1 GPa), 1600 particles: star-sta
                    StandardAVC, Riemann, Riemann2) {
   const ShockTube tube = seed_tube();
   const hvsph::ExactRiemann exact = tube.exact();
-  // physics.md §4: p* = 0.18592 GPa, u* = 0.11419 km/s
+  // docs/physics.md §4: p* = 0.18592 GPa, u* = 0.11419 km/s
   REQUIRE(std::abs(exact.p_star() - 0.18592) <= 0.5e-5);
   REQUIRE(std::abs(exact.u_star() - 0.11419) <= 0.5e-5);
   REQUIRE_FALSE(exact.left_is_shock());

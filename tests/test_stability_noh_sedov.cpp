@@ -1,7 +1,7 @@
 // ctest-labels: stability slow
 // (`slow`: 30 s in Release but 416 s under the sanitizers, so the ci-asan workflow leaves it out)
 // Noh's implosion and the Sedov-Taylor blast (issue 4's stress suite), at resolutions that run
-// in seconds on one OpenMP thread, against their exact answers (physics reference §4):
+// in seconds on one OpenMP thread, against their exact answers (docs/physics.md §4):
 //   - Noh (1987): planar in 1D (two cold streams colliding at x = 0), cylindrical in RZ (a slab of
 //     rings z ∈ [0, 1.6], r ∈ [0, 1], v_r = -1, measured in |z - 0.8| < 0.1, which the disturbance
 //     from the slab's ends does not reach by t = 0.6), spherical in 3D (a coarse ball, v = -x/|x|);

@@ -8,7 +8,7 @@ namespace hvsph {
 
 //! Two-dimensional axisymmetric geometry in (z, r), z the axis of symmetry: a particle is a ring
 //! of mass m at radius r, and the sums are those of planar 2D SPH in the meridian plane with the
-//! planar mass μ = m/(2π r) (physics reference §3; Petschek & Libersky 1993, J Comput Phys 109;
+//! planar mass μ = m/(2π r) (docs/physics.md §3; Petschek & Libersky 1993, J Comput Phys 109;
 //! Brookshaw 2003, ANZIAM J 44). The seed's eqs. (14)-(16) divide by π y_j but omit the hoop
 //! terms; hvsph adds them (docs/validation.md, "RZ"):
 //! - the pair sums weigh ring j with the symmetric mass m_j ½(1/(2π r_i) + 1/(2π r_j))
@@ -38,7 +38,7 @@ struct Axisymmetric {
   //! The axis r = 0 is a mirror: the solver keeps ghost images across it.
   static constexpr bool has_axis = true;
 
-  //! Planar mass m/(2π r) of a ring of mass m at radius r (physics reference §3).
+  //! Planar mass m/(2π r) of a ring of mass m at radius r (docs/physics.md §3).
   static double kernel_mass(double m, const Vector& x) {
     return m / (2.0 * std::numbers::pi * std::abs(x[radial]));
   }
@@ -54,11 +54,11 @@ struct Axisymmetric {
   static Vector mirror(const Vector& x) { return {x[axial], -x[radial]}; }
 
   //! 1/r, regularised within a quarter smoothing length of the axis as 1/max(r, h/4)
-  //! (physics reference §3) so that no hoop term is singular.
+  //! (docs/physics.md §3) so that no hoop term is singular.
   static double inverse_radius(double r, double h) { return 1.0 / std::max(std::abs(r), 0.25 * h); }
 
   //! Symmetric mass of ring j in the pair sums of ring i: m_j ½(1/(2π r_i) + 1/(2π r_j)), each
-  //! 1/r regularised as 1/max(r, h/4) like the hoop terms (beyond the physics reference): a ring
+  //! 1/r regularised as 1/max(r, h/4) like the hoop terms (beyond docs/physics.md §3): a ring
   //! that comes within h/4 of the axis would otherwise weigh its neighbours by 1/r_i → ∞ and stop
   //! the run with a collapsing time step. Still symmetric in (i, j), so conservation stays exact,
   //! and the hoop force uses the same weights, so a uniform state stays in equilibrium.
@@ -88,7 +88,7 @@ struct Axisymmetric {
     sum.weight_excess += ((pair_mass_j - planar_mass_j) / rho_j * dwdr) * e_ij;
   }
 
-  //! Hoop terms of particle i (physics reference §3): the radial force f_r that balances the
+  //! Hoop terms of particle i (docs/physics.md §3): the radial force f_r that balances the
   //! symmetric pair weights (→ p/(ρ r)), its work -v_r f_r in de/dt, and -ρ v_r/r in dρ/dt with
   //! 1/r regularised as 1/max(r, h/4).
   template <class State, class Rate>

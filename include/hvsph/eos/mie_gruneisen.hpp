@@ -10,10 +10,11 @@ namespace hvsph {
 
 //! Mie-Grüneisen EOS on the linear U_s = c0 + s u_p Hugoniot (seed eq. 18):
 //! p = p_H + Γ0 ρ0 (e - e_H), p_H = ρ0 c0² η/(1 - sη)², e_H = ½ p_H η/ρ0, η = 1 - ρ0/ρ.
-//! In expansion (η < 0) the linear branch p = ρ0 c0² μ + Γ0 ρ0 e, μ = ρ/ρ0 - 1 (physics
-//! reference §1; the hydrocode practice of LS-DYNA and Spheral). Beyond η_max = 0.9/s, far past
-//! any state of a 10 km/s aluminium impact (η ≈ 0.42), p_H is continued along its tangent so the
-//! pole η = 1/s is never reached. Finally p ≥ p_min (tensile cut-off, Steinberg 1996 form).
+//! In expansion (η < 0) the linear branch p = ρ0 c0² μ + Γ0 ρ0 e, μ = ρ/ρ0 - 1
+//! (docs/physics.md §1; the hydrocode practice of LS-DYNA and Spheral). Beyond η_max = 0.9/s,
+//! far past any state of a 10 km/s aluminium impact (η ≈ 0.42), p_H is continued along its
+//! tangent so the pole η = 1/s is never reached. Finally p ≥ p_min (tensile cut-off, Steinberg
+//! 1996 form).
 //! With `fragments`, a state expanded past the spall strain μ_spall = p_min/(ρ0 c0²), where the
 //! cold linear branch reaches the cut-off, is fragmented material that carries no tension:
 //! p ≥ 0 there. It is the history-free form of the hydrocodes' tensile failure at the pressure
@@ -51,7 +52,7 @@ struct MieGruneisen {
     return {p_h + slope * (eta - eta_c), slope};
   }
 
-  //! Pressure and sound speed, c² = (∂p/∂ρ)_e + (p/ρ²)(∂p/∂e)_ρ (physics reference §1),
+  //! Pressure and sound speed, c² = (∂p/∂ρ)_e + (p/ρ²)(∂p/∂e)_ρ (docs/physics.md §1),
   //! evaluated before the cut-off; c² is floored at (0.01 c0)² so impedances stay positive.
   EosState state(double rho, double e) const {
     const double g_rho0 = gamma0 * rho0;  // (∂p/∂e)_ρ

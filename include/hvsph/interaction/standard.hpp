@@ -150,7 +150,7 @@ struct Standard {
       }
     }
     PairRates<D> out;
-    // seed eq. (4), read as m_j ρ_i/ρ_j (physics reference §1)
+    // seed eq. (4), read as m_j ρ_i/ρ_j (docs/physics.md §1)
     out.i.drho = j.mass * i.rho * inverse_rho_j * v_dot_grad;
     out.j.drho = i.mass * j.rho * inverse_rho_i * v_dot_grad;
     // seed eq. (5) with Π_ij: dv_i/dt = -Σ m_j ((p_i + p_j)/(ρ_i ρ_j) + Π_ij) ∇_i W_ij

@@ -27,8 +27,8 @@ struct Material {
   double shock_impedance(double u_p) const { return rho0 * (c0 + s * u_p); }
 };
 
-//! The project's solids (physics reference §2). Tensile cut-offs: the hydrodynamic tensile
-//! limit of the aluminium alloys is about -1 to -1.5 GPa (physics reference §2); hvsph takes
+//! The project's solids (docs/physics.md §2). Tensile cut-offs: the hydrodynamic tensile
+//! limit of the aluminium alloys is about -1 to -1.5 GPa (docs/physics.md §2); hvsph takes
 //! -1.2 GPa. Steel and copper use typical measured spall strengths (about 2.5 and 1.5 GPa).
 inline const std::array<Material, 4>& material_library() {
   static const std::array<Material, 4> table{{
@@ -60,13 +60,13 @@ struct Gas {
 };
 
 //! The project's ideal gases: the diatomic gas of the shock tubes (Sod 1978; Toro 2009 Table 4.1)
-//! and the monatomic gas of the Sedov and Noh problems (Noh 1987; physics reference §4).
+//! and the monatomic gas of the Sedov and Noh problems (Noh 1987; docs/physics.md §4).
 inline const std::array<Gas, 2>& gas_library() {
   static const std::array<Gas, 2> table{{
       {"ideal-gas", "diatomic ideal gas (air near room temperature), gamma = 7/5", 1.4,
        "Sod 1978, J Comput Phys 27; Toro 2009, Riemann Solvers, Table 4.1"},
       {"monatomic-gas", "monatomic ideal gas, gamma = 5/3", 5.0 / 3.0,
-       "Noh 1987, J Comput Phys 72; Sedov 1959 (physics reference §4)"},
+       "Noh 1987, J Comput Phys 72; Sedov 1959 (docs/physics.md §4)"},
   }};
   return table;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Noh's implosion (Noh 1987, J Comput Phys 72, 78-120; physics reference §4): a cold ideal gas
+// Noh's implosion (Noh 1987, J Comput Phys 72, 78-120; docs/physics.md §4): a cold ideal gas
 // (γ = 5/3, ρ0 = 1, e0 ≈ 0) moving at speed v0 toward the origin, the centre line or the centre
 // plane. A shock of speed (γ - 1) v0 / 2 runs out from the centre; behind it the gas is at rest
 // with ρ = ρ0 ((γ + 1)/(γ - 1))^d and e = v0²/2, ahead of it ρ = ρ0 (1 + v0 t/r)^(d-1) (d = 1, 2,

@@ -1,5 +1,5 @@
 #pragma once
-// The Sedov-Taylor point blast (Sedov 1959; Taylor 1950; physics reference §4): an energy E
+// The Sedov-Taylor point blast (Sedov 1959; Taylor 1950; docs/physics.md §4): an energy E
 // released at the origin of a cold uniform ideal gas (ρ0, e_ambient ≈ 0) drives a spherical
 // shock of radius R = ξ0 (E t²/ρ0)^(1/5), with ξ0 = 1.15167 for γ = 5/3 and 1.03278 for γ = 1.4,
 // and post-shock density ρ0 (γ + 1)/(γ - 1) (4 for γ = 5/3). The set-ups here: in RZ a lattice
@@ -22,7 +22,7 @@
 
 namespace hvsph {
 
-//! ξ0 of the spherical Sedov-Taylor blast for γ = 5/3 or 1.4 (physics reference §4); throws
+//! ξ0 of the spherical Sedov-Taylor blast for γ = 5/3 or 1.4 (docs/physics.md §4); throws
 //! std::invalid_argument for another γ.
 inline double sedov_xi0_spherical(double gamma) {
   if (std::abs(gamma - 5.0 / 3.0) < 1e-12) return 1.15167;

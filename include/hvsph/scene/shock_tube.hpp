@@ -128,7 +128,7 @@ struct ShockTubeCase {
 };
 
 //! The shock tubes of the examples and studies. Units: the seed cases in mm, µs, g/cm³, GPa, km/s,
-//! MJ/kg (physics reference §1 and §4); Toro's cases (Toro 2009, Table 4.1; LeBlanc: Liska &
+//! MJ/kg (docs/physics.md §1 and §4); Toro's cases (Toro 2009, Table 4.1; LeBlanc: Liska &
 //! Wendroff 2003; the colliding cold flows: Noh 1987, planar) dimensionless.
 inline std::vector<ShockTubeCase> shock_tube_cases() {
   const auto tube = [](GasState l, GasState r, double gamma, double x0, double a, double b,
