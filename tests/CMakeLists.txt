@@ -39,6 +39,17 @@ foreach(source IN LISTS HVSPH_TEST_SOURCES)
                        ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endforeach()
 
+# Checks of the source tree itself, as CMake scripts (a fraction of a second each):
+# docs_citations: every citation of the physics notes resolves in docs/physics.md and nothing
+# points outside the repository; umbrella_header: hvsph.hpp includes every public header.
+add_test(NAME docs_citations
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_citations.cmake)
+add_test(NAME umbrella_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_umbrella.cmake)
+set_tests_properties(docs_citations umbrella_header PROPERTIES LABELS unit TIMEOUT 60)
+
 # ---------------------------------------------------------------------------
 # clang-tidy (HVSPH_CLANG_TIDY, on in the `ci` preset): the top-level .clang-tidy over the
 # library headers, through test translation units that together include every header
