@@ -32,10 +32,6 @@ namespace {
 using hvsph::Axisymmetric;
 using hvsph::Line;
 using hvsph::Space;
-using Standard = hvsph::Standard<>;
-using StandardNoHeat = hvsph::Standard<hvsph::MonaghanViscosity, hvsph::NoHeatFlux>;
-using StandardNoVisc = hvsph::Standard<hvsph::NoViscosity, hvsph::ArtificialConductivity>;
-using StandardNone = hvsph::Standard<hvsph::NoViscosity, hvsph::NoHeatFlux>;
 
 template <class D>
 const char* dim_name() {
@@ -122,10 +118,10 @@ void add_scheme(const std::string& scheme, bool two_threads) {
 
 template <class D>
 void add_geometry() {
-  add_scheme<D, Standard>("standard", true);
-  add_scheme<D, StandardNoHeat>("standard-noheat", false);
-  add_scheme<D, StandardNoVisc>("standard-novisc", false);
-  add_scheme<D, StandardNone>("standard-none", false);
+  add_scheme<D, hvsph::StandardSph>("standard", true);
+  add_scheme<D, hvsph::StandardNoHeatFlux>("standard-noheat", false);
+  add_scheme<D, hvsph::StandardNoViscosity>("standard-novisc", false);
+  add_scheme<D, hvsph::StandardNoDissipation>("standard-none", false);
   add_scheme<D, hvsph::Riemann>("riemann", true);
   add_scheme<D, hvsph::Riemann2>("riemann2", false);
 }
@@ -134,11 +130,13 @@ const bool registered = [] {
   add_geometry<Space>();
   // Terms switched off at run time, against the same terms compiled out (standard-noheat,
   // standard-novisc above): the issue asks the first to be as fast as the second (within 2 %).
-  add<Space, Standard>("standard-ac0",
-                       Standard{hvsph::MonaghanViscosity{}, hvsph::ArtificialConductivity(0.0)})
+  add<Space, hvsph::StandardSph>(
+      "standard-ac0",
+      hvsph::StandardSph{hvsph::MonaghanViscosity{}, hvsph::ArtificialConductivity(0.0)})
       ->Args({100000, 120, 1});
-  add<Space, Standard>("standard-visc0",
-                       Standard{hvsph::MonaghanViscosity(0.0, 0.0), hvsph::ArtificialConductivity{}})
+  add<Space, hvsph::StandardSph>(
+      "standard-visc0",
+      hvsph::StandardSph{hvsph::MonaghanViscosity(0.0, 0.0), hvsph::ArtificialConductivity{}})
       ->Args({100000, 120, 1});
   add_geometry<Axisymmetric>();
   add_geometry<Line>();

@@ -17,9 +17,13 @@ run() {  # run <name> <options...>
   # ParaView files and the uncompressed picture stay out of git
   rm -f "$out/$name"/snapshot_*.vtu "$out/$name/snapshots.pvd" "$out/$name/cloud.png"
 }
-for interaction in riemann riemann-kc riemann2 riemann-acoustic standard; do
-  run "4-1289-rz-$interaction" --case 4-1289 --interaction "$interaction"
-  run "4-1291-rz-$interaction" --case 4-1291 --interaction "$interaction"
+# The run directories keep the names they were first made under (README.md, "Scheme names"):
+# <directory name>:<scheme name>.
+for pair in riemann:riemann-nc riemann-kc:riemann-kc-nc riemann2:riemann2-nc \
+    riemann-acoustic:riemann standard:standard; do
+  dir=${pair%%:*} interaction=${pair#*:}
+  run "4-1289-rz-$dir" --case 4-1289 --interaction "$interaction"
+  run "4-1291-rz-$dir" --case 4-1291 --interaction "$interaction"
 done
 run formation-rz-riemann --case formation --pictures
 for k in 1 3 5 9; do

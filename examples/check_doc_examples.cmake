@@ -3,7 +3,7 @@
 # runs one of the examples that the docs show and checks the numbers it prints.
 #
 # readme (examples/readme_example.cpp, the README's C++ example: seed case 4-1289, RZ, 0.8 mm,
-#   riemann): docs/validation.md's table of every run gives at 0.8 mm 74 particles, the
+#   riemann-nc): docs/validation.md's table of every run gives at 0.8 mm 74 particles, the
 #   projectile material's centre of mass at 6.04 km/s, all debris at 5.47 km/s, axial momentum
 #   kept to 2.1e-16 and energy to 7.8e-6. The mean velocities printed here are those of the
 #   last instant, not fitted slopes, so they get a margin of about 3 %. With -DSOURCE=<the .cpp>

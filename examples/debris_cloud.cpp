@@ -1,6 +1,6 @@
 // The debris cloud of a projectile striking a thin plate (seed §5), in RZ or 3D, with any of the
 // interactions: writes summary.json, a ParaView series (snapshots.pvd + .vtu) and cloud.png.
-// Default: --case 4-1289 --geometry rz --interaction riemann (the README's demo).
+// Default: --case 4-1289 --geometry rz --interaction riemann-nc (the README's demo).
 // Exit status: 0 on success, 2 on a bad option, 1 when the run fails; a run that fails with a
 // hvsph::SimulationFault writes its last good state to <output-dir>/last_good.vtu first.
 #include "cli_text.hpp"
@@ -31,7 +31,7 @@ namespace {
 struct Options {
   std::string case_name = "4-1289";
   std::string geometry = "rz";
-  std::string interaction = "riemann";
+  std::string interaction = "riemann-nc";
   std::string output_dir = "debris-cloud";
   int snapshots = 0;  // 0: the case's
   bool overwrite = false;
@@ -219,19 +219,23 @@ int run(const Options& o, const hvsph::DebrisCloudCase& c, const hvsph::DebrisCl
   return 0;
 }
 
+//! The run with the interaction called --interaction (hvsph/interaction/named.hpp).
 template <class D>
 int run_geometry(const Options& o, const hvsph::DebrisCloudCase& c,
                  const hvsph::DebrisCloud& scene, int snapshots) {
-  if (o.interaction == "standard") {
-    return run<D, hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>>(
-        o, c, scene, snapshots);
+  return hvsph::with_interaction_named<hvsph::DebrisCloudInteractions>(
+      o.interaction,
+      [&]<class I>(const hvsph::NamedInteraction<I>&) { return run<D, I>(o, c, scene, snapshots); },
+      "--interaction");
+}
+
+//! The names of the interactions, each with its description, for --help.
+std::string interaction_help() {
+  std::string out = "Pair interaction (docs/user-guide.md):";
+  for (const hvsph::SchemeName& s : hvsph::scheme_names<hvsph::DebrisCloudInteractions>()) {
+    out += std::string("\n  ") + s.name + ": " + s.description;
   }
-  if (o.interaction == "riemann") return run<D, hvsph::RiemannNoCohesion>(o, c, scene, snapshots);
-  if (o.interaction == "riemann-acoustic") return run<D, hvsph::Riemann>(o, c, scene, snapshots);
-  if (o.interaction == "riemann-kc") {
-    return run<D, hvsph::RiemannKinematicNoCohesion>(o, c, scene, snapshots);
-  }
-  return run<D, hvsph::Riemann2NoCohesion>(o, c, scene, snapshots);
+  return out;
 }
 
 }  // namespace
@@ -244,12 +248,9 @@ int main(int argc, char** argv) {
   for (const auto& c : hvsph::debris_cloud_cases()) cases += std::string("\n  ") + c.name + ": " + c.description;
   app.add_option("--case", o.case_name, "Preset of seed section 5:" + cases)->type_name("NAME");
   app.add_option("--geometry", o.geometry, "rz (axisymmetric) or 3d")->type_name("rz|3d");
-  app.add_option("--interaction", o.interaction,
-                 "standard (seed eqs. 4-6 with viscosity and heat flux), riemann (seed eqs. 7-13 "
-                 "with p* >= min(p_i, p_j)), riemann-kc (riemann with the continuity of seed "
-                 "eq. 4), riemann2 (riemann with linear reconstruction) or riemann-acoustic (the "
-                 "seed's unbounded p*)")
-      ->type_name("NAME");
+  app.add_option("--interaction", o.interaction, interaction_help())
+      ->type_name("NAME")
+      ->capture_default_str();
   app.add_option("--projectile", scene.projectile_shape, "sphere, cylinder, rod or disk")
       ->type_name("SHAPE");
   app.add_option("--diameter", scene.diameter, "Projectile diameter")->type_name("MM");
@@ -301,12 +302,7 @@ int main(int argc, char** argv) {
     if (o.geometry != "rz" && o.geometry != "3d") {
       throw std::invalid_argument("--geometry must be rz or 3d, got " + o.geometry);
     }
-    if (o.interaction != "standard" && o.interaction != "riemann" && o.interaction != "riemann2" &&
-        o.interaction != "riemann-acoustic" && o.interaction != "riemann-kc") {
-      throw std::invalid_argument(
-          "--interaction must be standard, riemann, riemann-kc, riemann2 or riemann-acoustic, "
-          "got " + o.interaction);
-    }
+    hvsph::require_scheme_named<hvsph::DebrisCloudInteractions>(o.interaction, "--interaction");
     const int snapshots = given("--snapshots") ? o.snapshots : c.snapshots;
     if (snapshots < 1) {
       throw std::invalid_argument("--snapshots must be >= 1, got " + std::to_string(snapshots));

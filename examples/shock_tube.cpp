@@ -39,7 +39,8 @@ using example::json_number;
 using example::number;
 using example::UsageError;
 
-// The run-time interaction name picks a compiled type through hvsph::shock_tube_schemes().
+// The run-time interaction name picks a compiled type through hvsph::shock_tube_schemes(), the
+// shock-tube subset of the library's name table (hvsph/interaction/named.hpp).
 std::string known_interactions() { return hvsph::detail::joined_names(hvsph::shock_tube_schemes()); }
 
 std::string join(const std::vector<double>& values) {

@@ -31,7 +31,6 @@
 
 namespace mg {
 
-using StandardAVC = hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>;
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 

@@ -95,11 +95,10 @@ void check_coarse_cloud(double spacing) {
   CHECK(result.velocities.projectile_centre < scene.velocity);
 }
 
-using StandardAVC = hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>;
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("a coarse 4-1289 in RZ stays physical and conservative", I, StandardAVC,
+TEST_CASE_TEMPLATE("a coarse 4-1289 in RZ stays physical and conservative", I, hvsph::StandardSph,
                    hvsph::RiemannNoCohesion, hvsph::Riemann2NoCohesion) {
   check_coarse_cloud<hvsph::Axisymmetric, I>(0.6);
 }
@@ -108,7 +107,7 @@ TEST_CASE("a coarse 4-1289 in 3D stays physical and conservative") {
   check_coarse_cloud<hvsph::Space, hvsph::RiemannNoCohesion>(1.2);
 }
 
-TEST_CASE("4-1289 and 4-1291 in RZ at 0.2 mm, riemann: u_c2 within 5 % of the experiment") {
+TEST_CASE("4-1289 and 4-1291 in RZ at 0.2 mm, riemann-nc: u_c2 within 5 % of the experiment") {
   // The front and rear points of the same runs miss 5 % (docs/validation.md): reported there.
   for (const char* name : {"4-1289", "4-1291"}) {
     const auto& c = hvsph::debris_cloud_case(name);

@@ -156,14 +156,14 @@ TEST_CASE("an RZ two-material impact is bit-reproducible, whatever the thread co
   SUBCASE("riemann2") { check_deterministic(impact_run<hvsph::Riemann2NoCohesion>); }
   SUBCASE("standard") {
     check_deterministic(
-        impact_run<hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>>);
+        impact_run<hvsph::StandardSph>);
   }
 }
 
 TEST_CASE("a 3D gas cube is bit-reproducible, whatever the thread count (symmetric pass)") {
   SUBCASE("standard") {
     check_deterministic(
-        cube_run<hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>>);
+        cube_run<hvsph::StandardSph>);
   }
   SUBCASE("riemann") { check_deterministic(cube_run<hvsph::Riemann>); }
   SUBCASE("riemann2") { check_deterministic(cube_run<hvsph::Riemann2>); }

@@ -100,9 +100,8 @@ void check_second_order(Integrator integrator) {
 TEST_CASE("both integrators are second order in time on a smooth acoustic pulse") {
   check_second_order<hvsph::Riemann>(Integrator::ssp_rk2);
   check_second_order<hvsph::Riemann>(Integrator::leapfrog);
-  using Inviscid = hvsph::Standard<hvsph::NoViscosity, hvsph::NoHeatFlux>;
-  check_second_order<Inviscid>(Integrator::ssp_rk2);
-  check_second_order<Inviscid>(Integrator::leapfrog);
+  check_second_order<hvsph::StandardNoDissipation>(Integrator::ssp_rk2);
+  check_second_order<hvsph::StandardNoDissipation>(Integrator::leapfrog);
 }
 
 TEST_CASE("the leapfrog evaluates the rates once a step, SSP-RK2 twice") {

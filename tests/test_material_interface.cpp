@@ -16,7 +16,6 @@
 
 namespace {
 
-using StandardAVC = hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>;
 
 template <class I>
 void check_interface() {
@@ -68,7 +67,7 @@ void check_interface() {
 }  // namespace
 
 TEST_CASE_TEMPLATE("two materials do not interpenetrate and meet at the impedance-match pressure",
-                   I, StandardAVC, hvsph::RiemannKinematicNoCohesion) {
+                   I, hvsph::StandardSph, hvsph::RiemannKinematicNoCohesion) {
   check_interface<I>();
 }
 

@@ -29,14 +29,14 @@ using hvsph::PairRate;
 using hvsph::Riemann;
 using hvsph::Riemann2;
 using hvsph::Standard;
+using hvsph::StandardNoDissipation;
+using hvsph::StandardNoHeatFlux;
+using hvsph::StandardNoViscosity;
+using hvsph::StandardSph;
 
-using StandardAVC = Standard<MonaghanViscosity, ArtificialConductivity>;
-using StandardBare = Standard<NoViscosity, NoHeatFlux>;
-using StandardAV = Standard<MonaghanViscosity, NoHeatFlux>;
-
-static_assert(hvsph::PairInteraction<StandardAVC, Line>);
-static_assert(hvsph::PairInteraction<StandardBare, Line>);
-static_assert(hvsph::PairInteraction<StandardAV, Line>);
+static_assert(hvsph::PairInteraction<StandardSph, Line>);
+static_assert(hvsph::PairInteraction<StandardNoDissipation, Line>);
+static_assert(hvsph::PairInteraction<StandardNoHeatFlux, Line>);
 static_assert(hvsph::PairInteraction<Riemann, Line>);
 static_assert(hvsph::PairInteraction<Riemann2, Line>);
 
@@ -122,8 +122,8 @@ PairRates<I> rates_of(const I& interaction, const Particle& a, const Particle& b
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("pair conserves momentum and total energy to round-off", I, StandardAVC,
-                   StandardBare, StandardAV, Riemann, Riemann2) {
+TEST_CASE_TEMPLATE("pair conserves momentum and total energy to round-off", I, StandardSph,
+                   StandardNoDissipation, StandardNoHeatFlux, Riemann, Riemann2) {
   const I interaction{};
   int k = 0;
   for (const auto& [a, b] : sample_pairs()) {
@@ -156,7 +156,7 @@ struct RateOnly {
   static constexpr bool needs_gradients = false;
   template <class D>
   using State = hvsph::PairState<D>;
-  StandardAVC inner{};
+  StandardSph inner{};
   template <class D>
   PairRate<D> rate(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
     return inner.rate(i, j, g);
@@ -179,7 +179,7 @@ bool close(double a, double b, double relative) {
 }
 
 TEST_CASE_TEMPLATE("rates_of_pair: both rates of one evaluation are rate(i, j) and rate(j, i)", I,
-                   StandardAVC, StandardBare, StandardAV, Standard<NoViscosity, ArtificialConductivity>,
+                   StandardSph, StandardNoDissipation, StandardNoHeatFlux, StandardNoViscosity,
                    Riemann, Riemann2, hvsph::RiemannKinematic, hvsph::RiemannNoCohesion,
                    hvsph::Riemann2NoCohesion, RateOnly) {
   const I interaction{};
@@ -209,7 +209,7 @@ TEST_CASE_TEMPLATE("rates_of_pair: both rates of one evaluation are rate(i, j) a
 }
 
 TEST_CASE_TEMPLATE("Standard density rate: sign of the closing speed, pair-symmetric (seed eq. 4)",
-                   I, StandardAVC, StandardBare, StandardAV) {
+                   I, StandardSph, StandardNoDissipation, StandardNoHeatFlux) {
   // Compression raises ρ: for an approaching pair dρ/dt > 0 on both sides, receding < 0;
   // and ρ_j dρ_i / (ρ_i m_j) = ρ_i dρ_j / (ρ_j m_i) (both equal the pair's divergence term).
   const I interaction{};
@@ -238,7 +238,7 @@ TEST_CASE_TEMPLATE("Riemann density rate reduces to seed eq. (4) for equal p and
     b.c = a.rho * a.c / b.rho;  // equal impedance
     a.grad_p = a.grad_v = b.grad_p = b.grad_v = 0.0;
     const PairRates<I> r = rates_of(I{}, a, b);
-    const PairRates<StandardBare> standard = rates_of(StandardBare{}, a, b);
+    const PairRates<StandardNoDissipation> standard = rates_of(StandardNoDissipation{}, a, b);
     CHECK(std::abs(r.ij.drho - standard.ij.drho) <= 1e-14 * std::abs(standard.ij.drho));
     CHECK(std::abs(r.ji.drho - standard.ji.drho) <= 1e-14 * std::abs(standard.ji.drho));
   }
@@ -367,7 +367,7 @@ TEST_CASE("MonaghanViscosity: zero for receding pairs, positive for approaching,
   const auto pairs = sample_pairs();
   int approaching_seen = 0, receding_seen = 0;
   for (const auto& [a, b] : pairs) {
-    const auto sa = state_of<StandardAV>(a), sb = state_of<StandardAV>(b);
+    const auto sa = state_of<StandardNoHeatFlux>(a), sb = state_of<StandardNoHeatFlux>(b);
     const PairGeometry<Line> gab = geometry(sa.x, a.h, sb.x, b.h);
     const PairGeometry<Line> gba = geometry(sb.x, b.h, sa.x, a.h);
     const double closing = (sa.v - sb.v).dot(gab.e_ij);
@@ -386,14 +386,14 @@ TEST_CASE("MonaghanViscosity: zero for receding pairs, positive for approaching,
   // equal velocities: no viscosity
   Particle a = pairs[0].first, b = pairs[0].second;
   b.v = a.v;
-  CHECK(visc.pi<Line>(state_of<StandardAV>(a), state_of<StandardAV>(b),
+  CHECK(visc.pi<Line>(state_of<StandardNoHeatFlux>(a), state_of<StandardNoHeatFlux>(b),
                       geometry(V(a.x), a.h, V(b.x), b.h)) == 0.0);
   // grows with the approach speed
   b.v = a.v - 0.1;
-  const double slow = visc.pi<Line>(state_of<StandardAV>(a), state_of<StandardAV>(b),
+  const double slow = visc.pi<Line>(state_of<StandardNoHeatFlux>(a), state_of<StandardNoHeatFlux>(b),
                                     geometry(V(a.x), a.h, V(b.x), b.h));
   b.v = a.v - 1.0;
-  const double fast = visc.pi<Line>(state_of<StandardAV>(a), state_of<StandardAV>(b),
+  const double fast = visc.pi<Line>(state_of<StandardNoHeatFlux>(a), state_of<StandardNoHeatFlux>(b),
                                     geometry(V(a.x), a.h, V(b.x), b.h));
   CHECK(slow > 0.0);
   CHECK(fast > slow);
@@ -404,8 +404,8 @@ TEST_CASE("MonaghanViscosity: viscous pair heats (Σ m de > 0) while conserving 
   // approaching pair is positive (dissipation), and is matched by lost kinetic energy.
   const auto pairs = sample_pairs();
   const auto& [a, b] = pairs[0];
-  const PairRates<StandardAV> with = rates_of(StandardAV{}, a, b);
-  const PairRates<StandardBare> without = rates_of(StandardBare{}, a, b);
+  const PairRates<StandardNoHeatFlux> with = rates_of(StandardNoHeatFlux{}, a, b);
+  const PairRates<StandardNoDissipation> without = rates_of(StandardNoDissipation{}, a, b);
   const double heat = a.m * (with.ij.de - without.ij.de) + b.m * (with.ji.de - without.ji.de);
   const double work = a.m * a.v * (with.ij.dv[0] - without.ij.dv[0]) +
                       b.m * b.v * (with.ji.dv[0] - without.ji.dv[0]);
@@ -417,7 +417,7 @@ TEST_CASE("ArtificialConductivity: antisymmetric energy exchange from hot to col
   const ArtificialConductivity cond{};
   for (const auto& [a0, b0] : sample_pairs()) {
     Particle a = a0, b = b0;
-    const auto sa = state_of<StandardAVC>(a), sb = state_of<StandardAVC>(b);
+    const auto sa = state_of<StandardSph>(a), sb = state_of<StandardSph>(b);
     const PairGeometry<Line> gab = geometry(sa.x, a.h, sb.x, b.h);
     const PairGeometry<Line> gba = geometry(sb.x, b.h, sa.x, a.h);
     const double qa = a.m * cond.energy_rate<Line>(sa, sb, gab);
@@ -433,7 +433,7 @@ TEST_CASE("ArtificialConductivity: antisymmetric energy exchange from hot to col
   // equal e: nothing flows
   Particle a = sample_pairs()[0].first, b = sample_pairs()[0].second;
   b.e = a.e;
-  CHECK(cond.energy_rate<Line>(state_of<StandardAVC>(a), state_of<StandardAVC>(b),
+  CHECK(cond.energy_rate<Line>(state_of<StandardSph>(a), state_of<StandardSph>(b),
                                geometry(V(a.x), a.h, V(b.x), b.h)) == 0.0);
 }
 
@@ -470,12 +470,12 @@ TEST_CASE("viscosity and conductivity constructors reject bad parameters") {
 }
 
 TEST_CASE("PairState: a state whose 1/ρ was not set makes the rates NaN, not silently wrong") {
-  hvsph::PairState<Line> a = state_of<StandardAVC>({0.0, 0.4, 0.7, 1.3, 2.1, 1.9, 1.4, 0.11});
-  const hvsph::PairState<Line> b = state_of<StandardAVC>({0.08, -0.25, 0.35, 0.6, 0.9, 0.35, 0.95, 0.16});
+  hvsph::PairState<Line> a = state_of<StandardSph>({0.0, 0.4, 0.7, 1.3, 2.1, 1.9, 1.4, 0.11});
+  const hvsph::PairState<Line> b = state_of<StandardSph>({0.08, -0.25, 0.35, 0.6, 0.9, 0.35, 0.95, 0.16});
   const PairGeometry<Line> g = geometry(a.x, 0.11, b.x, 0.16);
-  CHECK(std::isfinite(StandardAVC{}.rate(a, b, g).dv[0]));
+  CHECK(std::isfinite(StandardSph{}.rate(a, b, g).dv[0]));
   a.inverse_rho = hvsph::PairState<Line>{}.inverse_rho;  // as a state built by hand without it
   CHECK(std::isnan(a.inverse_rho));
-  CHECK(std::isnan(StandardAVC{}.rate(a, b, g).dv[0]));
+  CHECK(std::isnan(StandardSph{}.rate(a, b, g).dv[0]));
   CHECK(std::isnan(hvsph::Riemann{}.rate(a, b, g).dv[0]));
 }

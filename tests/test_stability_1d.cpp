@@ -36,8 +36,7 @@
 #include <hvsph/analysis/conservation.hpp>
 #include <hvsph/analysis/exact_riemann.hpp>
 #include <hvsph/analysis/l1_error.hpp>
-#include <hvsph/interaction/riemann_contact.hpp>
-#include <hvsph/interaction/standard.hpp>
+#include <hvsph/interaction/named.hpp>
 #include <hvsph/scene/shock_tube.hpp>
 #include <hvsph/scene/shock_tube_run.hpp>
 #include <hvsph/solver.hpp>
@@ -143,18 +142,12 @@ Outcome run(const ShockTube& tube, hvsph::Integrator integrator) {
   return o;
 }
 
-//! The runs under the names of hvsph::shock_tube_schemes() (the test checks it covers them all).
-struct Runner {
-  const char* name;
-  Outcome (*run)(const ShockTube&, hvsph::Integrator);
-};
-const std::vector<Runner> runners{
-    {"standard", &run<hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>>},
-    {"riemann", &run<hvsph::Riemann>},
-    {"riemann-kc", &run<hvsph::RiemannKinematic>},
-    {"riemann2", &run<hvsph::Riemann2>},
-    {"riemann2-kc", &run<hvsph::Riemann2Kinematic>},
-};
+//! The run of the interaction called `name`, one of hvsph::shock_tube_schemes() (their types:
+//! hvsph::ShockTubeInteractions, hvsph/interaction/named.hpp).
+Outcome run_named(const std::string& name, const ShockTube& tube, hvsph::Integrator integrator) {
+  return hvsph::with_interaction_named<hvsph::ShockTubeInteractions>(
+      name, [&]<class I>(const hvsph::NamedInteraction<I>&) { return run<I>(tube, integrator); });
+}
 
 //! What a (case, interaction) is expected to do: run through with L1(ρ) ≤ l1_rho, or fail with
 //! an exception whose message contains `fault`, or (negative_e) run through with e < 0 somewhere,
@@ -275,15 +268,11 @@ void check_case(const std::string& case_name,
     const std::string name = scheme.name;
     CAPTURE(case_name);
     CAPTURE(name);
-    const auto runner = std::find_if(runners.begin(), runners.end(), [&](const Runner& r) {
-      return std::string(r.name) == scheme.name;
-    });
-    REQUIRE_MESSAGE(runner != runners.end(), "interaction without a runner in this test");
     const auto expected = std::find_if(expectations.begin(), expectations.end(), [&](const auto& e) {
       return case_name == e.case_name && std::string(e.scheme) == scheme.name;
     });
     REQUIRE_MESSAGE(expected != expectations.end(), "(case, interaction) without an expectation");
-    const Outcome o = runner->run(tube, integrator);
+    const Outcome o = run_named(name, tube, integrator);
     if (o.faulted) {
       MESSAGE("| " << case_name << " | " << name << " | " << std::string(hvsph::to_string(integrator)) << " | " << tube.particles
                    << " | FAILED | | | " << o.steps << " | " << o.wall_seconds << " | "

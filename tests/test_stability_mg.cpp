@@ -157,17 +157,15 @@ PlateOutcome run_plate(const PlateImpact& setup, double spall_time_factor = 0.0)
   return out;
 }
 
-//! The runs under the names of plate_impact_schemes() (checked to cover them all).
-struct Runner {
-  const char* name;
-  PlateOutcome (*run)(const PlateImpact&, double);
-};
-const std::vector<Runner> runners{
-    {"standard", &run_plate<mg::StandardAVC>},
-    {"riemann", &run_plate<hvsph::Riemann>},
-    {"riemann-kc", &run_plate<hvsph::RiemannKinematic>},
-    {"riemann2", &run_plate<hvsph::Riemann2>},
-};
+//! The run of the interaction called `name`, one of plate_impact_schemes() (their types:
+//! hvsph::PlateImpactInteractions, hvsph/interaction/named.hpp).
+PlateOutcome run_named(const std::string& name, const PlateImpact& setup,
+                       double spall_time_factor) {
+  return hvsph::with_interaction_named<hvsph::PlateImpactInteractions>(
+      name, [&]<class I>(const hvsph::NamedInteraction<I>&) {
+        return run_plate<I>(setup, spall_time_factor);
+      });
+}
 
 //! Every run of a case, once (shared by the case's test cases).
 const std::map<std::string, PlateOutcome>& runs_of(const std::string& name,
@@ -179,11 +177,7 @@ const std::map<std::string, PlateOutcome>& runs_of(const std::string& name,
   mg::one_thread();
   std::map<std::string, PlateOutcome> runs;
   for (const hvsph::PlateImpactScheme& scheme : hvsph::plate_impact_schemes()) {
-    const auto runner = std::find_if(runners.begin(), runners.end(), [&](const Runner& x) {
-      return std::string(x.name) == scheme.name;
-    });
-    REQUIRE_MESSAGE(runner != runners.end(), "interaction without a runner in this test");
-    PlateOutcome po = runner->run(setup, spall_time_factor);
+    PlateOutcome po = run_named(scheme.name, setup, spall_time_factor);
     const hvsph::PlateImpactResult& r = po.r;
     std::ostringstream m;
     m.precision(3);
@@ -246,13 +240,7 @@ const PlateImpact release_1 = plate("al6061-t6", "al6061-t6", 1.0, 200);
 
 }  // namespace
 
-TEST_CASE("mg 1D: every plate-impact interaction has a runner") {
-  for (const hvsph::PlateImpactScheme& s : hvsph::plate_impact_schemes()) {
-    CAPTURE(s.name);
-    CHECK(std::any_of(runners.begin(), runners.end(),
-                      [&](const Runner& r) { return std::string(r.name) == s.name; }));
-  }
-  CHECK(runners.size() == hvsph::plate_impact_schemes().size());
+TEST_CASE("mg 1D: the energy floor") {
   // the energy floor: ½ c0² μ_s², μ_s = p_min/(ρ0 c0²) (6061-T6: 3.6e-3 MJ/kg)
   CHECK(mg::energy_floor(hvsph::find_material("al6061-t6").eos()) ==
         doctest::Approx(-0.5 * 1.2 * 1.2 / (2.703 * 2.703 * 5.24 * 5.24)));

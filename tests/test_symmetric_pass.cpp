@@ -16,9 +16,6 @@
 
 namespace {
 
-using StandardAVC = hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>;
-using StandardAV = hvsph::Standard<hvsph::MonaghanViscosity, hvsph::NoHeatFlux>;
-using StandardBare = hvsph::Standard<hvsph::NoViscosity, hvsph::NoHeatFlux>;
 
 //! Jittered (unequal h, so the pairs are listed with either particle), moving, ρ and e random.
 template <class D>
@@ -119,7 +116,7 @@ typename D::Vector total_momentum_rate(const hvsph::Particles<D>& p,
 }  // namespace
 
 TEST_CASE_TEMPLATE("the symmetric pass gives the rates of a per-particle gather (1D, 3D)", I,
-                   StandardAVC, StandardAV, StandardBare, hvsph::Riemann, hvsph::RiemannKinematic,
+                   hvsph::StandardSph, hvsph::StandardNoHeatFlux, hvsph::StandardNoDissipation, hvsph::Riemann, hvsph::RiemannKinematic,
                    hvsph::RiemannNoCohesion) {
   check_against_gather<hvsph::Line, I>(300);
   check_against_gather<hvsph::Space, I>(9);

@@ -176,4 +176,15 @@ struct Standard {
   }
 };
 
+// The named variants (their run-time names: hvsph/interaction/named.hpp).
+//! `standard`: Monaghan viscosity and artificial conductivity, the seed's comparison scheme
+//! (the same type as Standard<>).
+using StandardSph = Standard<MonaghanViscosity, ArtificialConductivity>;
+//! `standard-no-heat-flux`: Monaghan viscosity, the heat-flux term compiled out.
+using StandardNoHeatFlux = Standard<MonaghanViscosity, NoHeatFlux>;
+//! Artificial conductivity alone, the viscosity term compiled out.
+using StandardNoViscosity = Standard<NoViscosity, ArtificialConductivity>;
+//! Seed eqs. (4)-(6) alone: neither viscosity nor heat flux.
+using StandardNoDissipation = Standard<NoViscosity, NoHeatFlux>;
+
 }  // namespace hvsph

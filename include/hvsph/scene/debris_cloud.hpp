@@ -11,6 +11,7 @@
 #include "hvsph/detail/checks.hpp"
 #include "hvsph/detail/named.hpp"
 #include "hvsph/eos/mie_gruneisen.hpp"
+#include "hvsph/interaction/named.hpp"
 #include "hvsph/kernel/cubic_bspline.hpp"
 #include "hvsph/material/library.hpp"
 #include "hvsph/scene/bodies.hpp"
@@ -165,6 +166,12 @@ inline SolverSettings debris_cloud_settings() {
   s.eta = 1.3;
   return s;
 }
+
+//! The interactions the debris_cloud example compiles, by their names of
+//! hvsph/interaction/named.hpp; its default is `riemann-nc` (RiemannNoCohesion).
+using DebrisCloudInteractions =
+    InteractionList<StandardSph, RiemannNoCohesion, RiemannKinematicNoCohesion,
+                    Riemann2NoCohesion, Riemann>;
 
 //! Runs `scene` in geometry D with interaction I. Time is counted from first contact (the
 //! projectile starts half a spacing before the plate). on_snapshot(solver, time_after_contact,

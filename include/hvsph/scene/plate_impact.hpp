@@ -22,8 +22,7 @@
 #include "hvsph/detail/named.hpp"
 #include "hvsph/dimension/cartesian.hpp"
 #include "hvsph/eos/mie_gruneisen.hpp"
-#include "hvsph/interaction/riemann_contact.hpp"
-#include "hvsph/interaction/standard.hpp"
+#include "hvsph/interaction/named.hpp"
 #include "hvsph/kernel/cubic_bspline.hpp"
 #include "hvsph/material/library.hpp"
 #include "hvsph/particles.hpp"
@@ -480,8 +479,12 @@ PlateImpactResult simulate_plate_impact(
   return r;
 }
 
-//! A compiled interaction of the plate-impact runs under its run-time name (the dispatch table
-//! at the edge of the example: a name picks a type once).
+//! The interactions the plate-impact example compiles, by their names of
+//! hvsph/interaction/named.hpp.
+using PlateImpactInteractions = InteractionList<StandardSph, Riemann, RiemannKinematic, Riemann2>;
+
+//! A compiled interaction of the plate-impact runs under its run-time name (named.hpp: a name
+//! picks a type once).
 struct PlateImpactScheme {
   const char* name;
   const char* description;
@@ -493,20 +496,17 @@ template <class Interaction>
 PlateImpactResult run_plate_impact_with(const PlateImpact& setup, const SolverSettings& settings) {
   return simulate_plate_impact<Interaction>(setup, Interaction{}, settings);
 }
+template <class... I>
+std::vector<PlateImpactScheme> plate_impact_table(InteractionList<I...> /*list*/) {
+  return {PlateImpactScheme{named_interaction<I>().name, named_interaction<I>().description,
+                            &run_plate_impact_with<I>}...};
+}
 }  // namespace detail
 
-//! Every interaction the plate-impact example can run.
+//! Every interaction the plate-impact example can run (PlateImpactInteractions).
 inline const std::vector<PlateImpactScheme>& plate_impact_schemes() {
-  static const std::vector<PlateImpactScheme> schemes{
-      {"standard",
-       "seed eqs. (4)-(6), Monaghan viscosity (alpha 1, beta 2), artificial conductivity",
-       &detail::run_plate_impact_with<Standard<MonaghanViscosity, ArtificialConductivity>>},
-      {"riemann", "seed eqs. (7)-(13), first order", &detail::run_plate_impact_with<Riemann>},
-      {"riemann-kc", "riemann with the continuity equation of seed eq. (4)",
-       &detail::run_plate_impact_with<RiemannKinematic>},
-      {"riemann2", "riemann with limited linear reconstruction",
-       &detail::run_plate_impact_with<Riemann2>},
-  };
+  static const std::vector<PlateImpactScheme> schemes =
+      detail::plate_impact_table(PlateImpactInteractions{});
   return schemes;
 }
 

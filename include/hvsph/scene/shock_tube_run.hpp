@@ -6,10 +6,9 @@
 #include <vector>
 
 #include "hvsph/analysis/conservation.hpp"
-#include "hvsph/interaction/riemann_contact.hpp"
-#include "hvsph/interaction/standard.hpp"
 #include "hvsph/analysis/l1_error.hpp"
 #include "hvsph/detail/named.hpp"
+#include "hvsph/interaction/named.hpp"
 #include "hvsph/kernel/cubic_bspline.hpp"
 #include "hvsph/scene/shock_tube.hpp"
 #include "hvsph/solver.hpp"
@@ -115,8 +114,13 @@ ShockTubeResult simulate_shock_tube(const ShockTube& tube, Interaction interacti
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
-//! A compiled interaction of the shock-tube runs under its run-time name: the small dispatch
-//! table at the edge of the examples (a name picks a type once; no switch in the hot loops).
+//! The interactions the shock-tube examples and studies compile, by their names of
+//! hvsph/interaction/named.hpp.
+using ShockTubeInteractions =
+    InteractionList<StandardSph, Riemann, RiemannKinematic, Riemann2, Riemann2Kinematic>;
+
+//! A compiled interaction of the shock-tube runs under its run-time name (named.hpp): a name
+//! picks a type once; no switch in the hot loops.
 struct ShockTubeScheme {
   const char* name;
   const char* description;
@@ -128,22 +132,17 @@ template <class Interaction>
 ShockTubeResult run_shock_tube_with(const ShockTube& tube, const SolverSettings& settings) {
   return simulate_shock_tube<Interaction>(tube, Interaction{}, settings);
 }
+template <class... I>
+std::vector<ShockTubeScheme> shock_tube_table(InteractionList<I...> /*list*/) {
+  return {ShockTubeScheme{named_interaction<I>().name, named_interaction<I>().description,
+                          &run_shock_tube_with<I>}...};
+}
 }  // namespace detail
 
-//! Every interaction the shock-tube examples and studies can run.
+//! Every interaction the shock-tube examples and studies can run (ShockTubeInteractions).
 inline const std::vector<ShockTubeScheme>& shock_tube_schemes() {
-  static const std::vector<ShockTubeScheme> schemes{
-      {"standard", "seed eqs. (4)-(6), Monaghan viscosity, artificial conductivity",
-       &detail::run_shock_tube_with<Standard<MonaghanViscosity, ArtificialConductivity>>},
-      {"riemann", "seed eqs. (7)-(13), first order",
-       &detail::run_shock_tube_with<Riemann>},
-      {"riemann-kc", "riemann with the continuity equation of seed eq. (4)",
-       &detail::run_shock_tube_with<RiemannKinematic>},
-      {"riemann2", "riemann with limited linear reconstruction",
-       &detail::run_shock_tube_with<Riemann2>},
-      {"riemann2-kc", "riemann2 with the continuity equation of seed eq. (4)",
-       &detail::run_shock_tube_with<Riemann2Kinematic>},
-  };
+  static const std::vector<ShockTubeScheme> schemes =
+      detail::shock_tube_table(ShockTubeInteractions{});
   return schemes;
 }
 

@@ -1,13 +1,12 @@
 // The dispatch table of hvsph-run (schemes.hpp).
 #include "schemes.hpp"
 
-#include <hvsph/detail/named.hpp>
-
 namespace runner {
 
 const std::vector<Scheme>& schemes() {
-#define HVSPH_RUNNER_ENTRY(D, I, E, dimension, interaction, eos) \
-  Scheme{dimension, interaction, eos, "Solver<" #D ", CubicBSpline, " #I ", " #E ">", &run_scene<D, I, E>},
+#define HVSPH_RUNNER_ENTRY(D, I, E, dimension, eos)                                       \
+  Scheme{dimension, hvsph::interaction_name<I>(), eos,                                    \
+         "Solver<" #D ", CubicBSpline, " #I ", " #E ">", &run_scene<D, I, E>},
   static const std::vector<Scheme> table{HVSPH_RUNNER_SCHEMES_1D(HVSPH_RUNNER_ENTRY)
                                              HVSPH_RUNNER_SCHEMES_RZ(HVSPH_RUNNER_ENTRY)
                                                  HVSPH_RUNNER_SCHEMES_3D(HVSPH_RUNNER_ENTRY)};
@@ -16,7 +15,7 @@ const std::vector<Scheme>& schemes() {
 }
 
 const Scheme& scheme_for(const Scene& s) {
-  const std::string variant = s.interaction_variant();
+  const std::string variant = s.scheme_name();
   for (const Scheme& c : schemes()) {
     if (s.dimension == c.dimension && variant == c.interaction && s.eos() == c.eos) return c;
   }

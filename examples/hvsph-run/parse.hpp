@@ -21,6 +21,7 @@
 
 #include <hvsph/detail/checks.hpp>
 #include <hvsph/detail/named.hpp>
+#include <hvsph/interaction/named.hpp>
 #include <hvsph/material/library.hpp>
 #include <hvsph/scene/debris_cloud.hpp>
 
@@ -284,13 +285,32 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
   if (const Json* i = r.object(doc, "", "interaction", true)) {
     r.only_keys(*i, "interaction", {"scheme", "viscosity", "heat_flux", "contact_pressure"});
     InteractionSpec& in = s.interaction;
-    in.scheme = r.choice(*i, "interaction", "scheme", true, "riemann",
-                         {"standard", "riemann", "riemann2", "riemann-kc", "riemann2-kc"});
+    // Every name of the library's table (hvsph/interaction/named.hpp); a name with a variant in
+    // it is its base scheme with the variant's key set, which must then be left out.
+    std::vector<std::string> names;
+    for (const hvsph::SchemeName& n : hvsph::scheme_names()) names.emplace_back(n.name);
+    const std::string name = r.choice(*i, "interaction", "scheme", true, "riemann", names);
+    in.scheme = name;
+    const char* implied = nullptr;  // the key the name sets
+    if (name == "standard-no-heat-flux") {
+      in.scheme = "standard";
+      in.heat_flux = false;
+      implied = "heat_flux";
+    } else if (name.ends_with("-nc")) {
+      in.scheme = name.substr(0, name.size() - 3);
+      in.contact_pressure = "bounded";
+      implied = "contact_pressure";
+    }
+    if (implied != nullptr && i->contains(implied)) {
+      r.fail(std::string("interaction.") + implied,
+             "the scheme " + name + " sets it (leave it out, or name the scheme " + in.scheme +
+                 ")");
+    }
     const bool standard = in.scheme == "standard";
     for (const char* key : {"viscosity", "heat_flux"}) {
       if (!standard && i->contains(key)) {
         r.fail(std::string("interaction.") + key,
-               "only the standard scheme has it (scheme is " + in.scheme + ")");
+               "only the standard scheme has it (scheme is " + name + ")");
       }
     }
     if (standard && i->contains("contact_pressure")) {
@@ -301,7 +321,7 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
       in.alpha = r.non_negative(*v, "interaction.viscosity", "alpha", false, 1.0);
       in.beta = r.non_negative(*v, "interaction.viscosity", "beta", false, 2.0);
     }
-    if (const auto h = i->find("heat_flux"); h != i->end() && standard) {
+    if (const auto h = i->find("heat_flux"); h != i->end() && standard && implied == nullptr) {
       if (h->is_boolean()) {
         in.heat_flux = h->get<bool>();
       } else if (h->is_object()) {
@@ -311,7 +331,7 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
         r.fail("interaction.heat_flux", "must be true, false or {\"alpha\": A}, got " + h->dump());
       }
     }
-    if (!standard) {
+    if (!standard && implied == nullptr) {
       in.contact_pressure = r.choice(*i, "interaction", "contact_pressure", false, "acoustic",
                                      {"acoustic", "bounded"});
     }

@@ -3,6 +3,6 @@
 #include "run.hpp"
 #include "schemes.hpp"
 
-#define HVSPH_RUNNER_INSTANTIATE(D, I, E, dimension, interaction, eos) \
+#define HVSPH_RUNNER_INSTANTIATE(D, I, E, dimension, eos) \
   template int runner::run_scene<D, I, E>(const runner::Scene&, const runner::RunOptions&);
 HVSPH_RUNNER_SCHEMES_RZ(HVSPH_RUNNER_INSTANTIATE)

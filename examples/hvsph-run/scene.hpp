@@ -93,7 +93,9 @@ struct SetupSpec {
   int held_end_layers = 0;                           // noh (rz)
 };
 
-//! The pair interaction and its parameters.
+//! The pair interaction and its parameters. `scheme` is the base scheme; a name of the library
+//! with a variant in it (`riemann-nc`, `standard-no-heat-flux`) is read as its base with
+//! `contact_pressure` or `heat_flux` set (parse.hpp).
 struct InteractionSpec {
   std::string scheme = "riemann";  //!< standard, riemann, riemann2, riemann-kc, riemann2-kc
   double alpha = 1.0, beta = 2.0;  //!< standard: Monaghan viscosity
@@ -132,12 +134,14 @@ struct Scene {
 
   //! The EOS kind all materials share.
   const std::string& eos() const { return materials.front().eos; }
-  //! The name of the compiled interaction variant this scene asks for (schemes table).
-  std::string interaction_variant() const {
+  //! The library's name (hvsph/interaction/named.hpp) of the interaction this scene asks for:
+  //! the scheme, `-nc` for the bounded contact pressure, `standard-no-heat-flux` for
+  //! `"heat_flux": false`.
+  std::string scheme_name() const {
     if (interaction.scheme == "standard") {
       return interaction.heat_flux ? "standard" : "standard-no-heat-flux";
     }
-    return interaction.scheme + (interaction.contact_pressure == "bounded" ? "-bounded" : "");
+    return interaction.scheme + (interaction.contact_pressure == "bounded" ? "-nc" : "");
   }
 };
 

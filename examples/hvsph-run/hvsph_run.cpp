@@ -21,11 +21,11 @@
 #include <hvsph/fault.hpp>
 #include <hvsph/io/vtk.hpp>
 
-#include "fault_output.hpp"
-#include "runner/build.hpp"
-#include "runner/parse.hpp"
-#include "runner/run.hpp"
-#include "runner/schemes.hpp"
+#include "../fault_output.hpp"
+#include "build.hpp"
+#include "parse.hpp"
+#include "run.hpp"
+#include "schemes.hpp"
 
 namespace {
 

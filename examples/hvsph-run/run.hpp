@@ -165,6 +165,17 @@ inline int index_of(const std::vector<double>& times, double t) {
   return it == times.end() ? -1 : static_cast<int>(it - times.begin());
 }
 
+//! A scheme name as a checkpoint written before the one vocabulary of scheme names recorded it
+//! (README.md, "Scheme names"): the bounded contact pressure was `<scheme>-bounded`, it is
+//! `<scheme>-nc`. Other names are returned as they are.
+inline std::string renamed_scheme(std::string name) {
+  const std::string before = "-bounded ";
+  if (const std::size_t at = name.find(before); at != std::string::npos) {
+    name.replace(at, before.size(), "-nc ");
+  }
+  return name;
+}
+
 }  // namespace detail
 
 //! Every file a run of `s` may write into `dir` (to refuse replacing a user's files).
@@ -253,9 +264,10 @@ int run_scene(const Scene& s, const RunOptions& o) {
       }
     }
     try {
-      if (state.at("scheme").get<std::string>() != o.scheme) {
-        throw UsageError("--restart: the checkpoint was written by scheme " +
-                         state.at("scheme").get<std::string>() + ", this scene runs " + o.scheme);
+      const std::string written = detail::renamed_scheme(state.at("scheme").get<std::string>());
+      if (written != o.scheme) {
+        throw UsageError("--restart: the checkpoint was written by scheme " + written +
+                         ", this scene runs " + o.scheme);
       }
       restart_time = state.at("time").get<double>();
       for (const Json& p : state.at("samples")) {
@@ -362,7 +374,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
   Json summary{{"scene", s.file.string()},
                {"scheme", o.scheme},
                {"dimension", s.dimension},
-               {"interaction", s.interaction_variant()},
+               {"interaction", s.scheme_name()},
                {"eos", s.eos()},
                {"end_time", s.end_time},
                {"time", solver->time() - origin},

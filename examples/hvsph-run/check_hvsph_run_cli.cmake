@@ -17,7 +17,7 @@
 #           snapshot of the series exists.
 set(CHECK_NAME check_hvsph_run_cli)
 set(REQUIRED_VARS PROGRAM MODE SCENE DIR)
-include(${CMAKE_CURRENT_LIST_DIR}/cli_check_common.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../cli_check_common.cmake)
 
 file(REMOVE_RECURSE "${DIR}")
 

@@ -1,0 +1,216 @@
+# hvsph-run, the installed scene-file runner (docs/scene-files.md), and its tests. Added from
+# examples/CMakeLists.txt (hvsph_add_example; the tests compare with the debris_cloud and
+# shock_tube examples). The scenes it documents are in examples/scenes/, its own test data here:
+# bad-scenes/ (refused scene files) and test-scenes/.
+
+# The scene format is JSON, read with nlohmann-json; without it hvsph-run is not built.
+find_package(nlohmann_json 3.10 QUIET)
+if(NOT nlohmann_json_FOUND)
+  message(STATUS "hvsph: nlohmann-json not found (Debian: nlohmann-json3-dev), not building hvsph-run")
+  return()
+endif()
+
+# The main program, the dispatch table and one translation unit of solver specialisations per
+# geometry.
+hvsph_add_example(hvsph_run)
+target_sources(hvsph_run PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/schemes.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/schemes_1d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/schemes_rz.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/schemes_3d.cpp)
+target_link_libraries(hvsph_run PRIVATE nlohmann_json::nlohmann_json)
+set_target_properties(hvsph_run PROPERTIES OUTPUT_NAME hvsph-run)
+# OPTIONAL: installing a tree in which hvsph-run was not built (only the library and tests, as
+# the consumer test does) installs the rest.
+install(TARGETS hvsph_run RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} OPTIONAL)
+
+# ---------------------------------------------------------------------------
+# Tests of hvsph-run (label `cli`), driven by check_hvsph_run_cli.cmake: bad scene files, every
+# seed scene at reduced resolution against its C++ example, restart, existing outputs, Sedov and
+# Noh, and VTK opening every output (check_outputs_vtk.py).
+# ---------------------------------------------------------------------------
+if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
+  set(hvsph_run_check ${CMAKE_CURRENT_SOURCE_DIR}/check_hvsph_run_cli.cmake)
+  set(hvsph_scenes ${CMAKE_CURRENT_SOURCE_DIR}/../scenes)
+  set(hvsph_bad_scenes ${CMAKE_CURRENT_SOURCE_DIR}/bad-scenes)
+  set(hvsph_run_out ${CMAKE_BINARY_DIR}/hvsph_run_cli)
+  set(hvsph_run_tests "")
+
+  add_test(NAME hvsph_run_cli_list_schemes COMMAND hvsph_run --list-schemes)
+  set_tests_properties(hvsph_run_cli_list_schemes PROPERTIES PASS_REGULAR_EXPRESSION
+    "1d standard-no-heat-flux ideal-gas: Solver<hvsph::Line, CubicBSpline, hvsph::StandardNoHeatFlux")
+  list(APPEND hvsph_run_tests hvsph_run_cli_list_schemes)
+
+  # Bad scene files, each "<file stem>;<text>|<text>...": exit 2, every text on stderr, no output.
+  set(hvsph_run_bad
+    "negative-c0@materials[1].c0: must be > 0, got -5"
+    "unknown-key@bodies[0].radus: unknown key (expected one of: name, shape, z, velocity"
+    "several@dimension: must be one of 1d, rz, 3d, got 2d|end_time: must be > 0, got 0|materials[1]: unknown library material 'unobtainium'|solver.courant: must be > 0, got -1|4 problems"
+    "unknown-material@materials[0]: unknown library material 'unobtainium' (known: al2024-t4, al6061-t6, steel, copper, ideal-gas, monatomic-gas)"
+    "thin-plate@bodies[1]: Plate: thickness must be >= spacing 0.2, got 0.1"
+    "mixed-eos@materials[1].eos: every material of a scene must have the equation of state of materials[0] (mie-gruneisen), got ideal-gas"
+    "late-output@output.times[0]: must be a time in (0, end_time 7.2"
+    "uncompiled@interaction: the combination rz riemann-kc-nc mie-gruneisen is not compiled into hvsph-run, which has:|rz riemann-nc mie-gruneisen"
+    "scheme-variant-twice@interaction.contact_pressure: the scheme riemann-nc sets it (leave it out, or name the scheme riemann)"
+    "scheme-unknown@interaction.scheme: must be one of standard, standard-no-heat-flux, riemann, riemann-kc, riemann2, riemann2-kc, riemann-nc, riemann-kc-nc, riemann2-nc, got riemann-acoustic"
+    "viscosity-on-riemann@interaction.viscosity: only the standard scheme has it (scheme is riemann)"
+    "tube-x0-outside@setup.x0: must be inside the domain (-12, 12), got 20"
+    "syntax@syntax.json:4:13: JSON syntax error: parse error at line 4, column 13"
+    "missing@missing.json: cannot open the scene file"
+    "overlap@bodies: add_body (Plate|must be outside the body (bodies must not overlap)"
+    "integrator@solver.integrator: must be one of ssp_rk2, leapfrog, got rk4")
+  foreach(entry IN LISTS hvsph_run_bad)
+    string(FIND "${entry}" "@" at)
+    string(SUBSTRING "${entry}" 0 ${at} name)
+    math(EXPR after "${at} + 1")
+    string(SUBSTRING "${entry}" ${after} -1 expect)
+    add_test(NAME hvsph_run_cli_bad_${name}
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=bad
+        -DSCENE=${hvsph_bad_scenes}/${name}.json -DDIR=${hvsph_run_out}/bad_${name}
+        "-DEXPECT=${expect}" -P ${hvsph_run_check})
+    list(APPEND hvsph_run_tests hvsph_run_cli_bad_${name})
+  endforeach()
+
+  # A known limit (docs/stability.md): a gas sphere expanding into vacuum in 3D stops with a
+  # non-positive continuity density; the fault names it and the last good state is written.
+  # Once the limit is mended, this check of the runner's fault path needs a run made to fail.
+  add_test(NAME hvsph_run_cli_fault_gas_sphere_vacuum
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=fault
+      -DSCENE=${hvsph_scenes}/gas-sphere-vacuum.json -DDIR=${hvsph_run_out}/fault_gas_sphere
+      "-DEXPECT=non-positive or non-finite rho" -P ${hvsph_run_check})
+  list(APPEND hvsph_run_tests hvsph_run_cli_fault_gas_sphere_vacuum)
+
+  # Bad options with a good scene, each "<name>@<arguments>@<text>".
+  foreach(entry "restart_missing@--restart|/nonexistent/checkpoint_0000.ckp@--restart: '/nonexistent/checkpoint_0000.ckp' does not exist"
+      "coarsen_0@--coarsen|0@--coarsen: must be > 0, got 0"
+      "end_time_negative@--end-time|-1@--end-time: must be > 0, got -1"
+      "threads_0@--threads|0@--threads: must be >= 1, got 0")
+    string(REPLACE "@" ";" fields "${entry}")
+    list(GET fields 0 name)
+    list(GET fields 1 arguments)
+    list(GET fields 2 expect)
+    add_test(NAME hvsph_run_cli_bad_${name}
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=bad
+        -DSCENE=${hvsph_scenes}/debris-4-1289.json -DDIR=${hvsph_run_out}/bad_${name}
+        "-DARGS=${arguments}" "-DEXPECT=${expect}" -P ${hvsph_run_check})
+    list(APPEND hvsph_run_tests hvsph_run_cli_bad_${name})
+  endforeach()
+
+  # Every debris cloud of debris_cloud_cases() against the debris_cloud example at the same
+  # coarse spacing and short end time: the same cloud velocities to the last digit. Entries
+  # "<case>:<coarsen>:<spacing>:<snapshots>" (spacing = 0.2 coarsen, exact in binary).
+  if(TARGET debris_cloud)
+    foreach(entry formation:2:0.4:9 4-1289:2:0.4:5 4-1291:2:0.4:5 4-1353:2:0.4:5 v3:2:0.4:5
+        v8:2:0.4:5 v10:2:0.4:5 sphere:2:0.4:5 cylinder:2:0.4:5 rod:2:0.4:5 disk:2:0.4:5)
+      string(REPLACE ":" ";" fields "${entry}")
+      list(GET fields 0 case)
+      list(GET fields 1 coarsen)
+      list(GET fields 2 spacing)
+      list(GET fields 3 snapshots)
+      add_test(NAME hvsph_run_cli_debris_${case}
+        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=debris
+          -DSCENE=${hvsph_scenes}/debris-${case}.json -DDIR=${hvsph_run_out}/debris_${case}
+          "-DARGS=--coarsen|${coarsen}|--end-time|1.5"
+          -DEXAMPLE=$<TARGET_FILE:debris_cloud>
+          "-DEXAMPLE_ARGS=--case|${case}|--spacing|${spacing}|--t-end|1.5|--snapshots|${snapshots}"
+          -P ${hvsph_run_check})
+      list(APPEND hvsph_run_tests hvsph_run_cli_debris_${case})
+    endforeach()
+  endif()
+
+  # A library name with its variant in it ("scheme": "riemann-nc") runs what debris_cloud
+  # --interaction riemann-nc runs: the same cloud velocities to the last digit.
+  if(TARGET debris_cloud)
+    add_test(NAME hvsph_run_cli_scheme_name
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=debris
+        -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/test-scenes/scheme-name.json
+        -DDIR=${hvsph_run_out}/scheme_name "-DARGS=--coarsen|2|--end-time|1.5"
+        -DEXAMPLE=$<TARGET_FILE:debris_cloud>
+        "-DEXAMPLE_ARGS=--case|4-1289|--interaction|riemann-nc|--spacing|0.4|--t-end|1.5|--snapshots|5"
+        -P ${hvsph_run_check})
+    list(APPEND hvsph_run_tests hvsph_run_cli_scheme_name)
+  endif()
+
+  # The seed shock tubes against the shock_tube example at a tenth of their particles.
+  if(TARGET shock_tube)
+    foreach(entry seed:320 seed-kbar:160)
+      string(REPLACE ":" ";" fields "${entry}")
+      list(GET fields 0 case)
+      list(GET fields 1 particles)
+      add_test(NAME hvsph_run_cli_tube_${case}
+        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=tube
+          -DSCENE=${hvsph_scenes}/shock-tube-${case}.json -DDIR=${hvsph_run_out}/tube_${case}
+          "-DARGS=--coarsen|10"
+          -DEXAMPLE=$<TARGET_FILE:shock_tube>
+          "-DEXAMPLE_ARGS=--case|${case}|--particles|${particles}|--interaction|riemann"
+          -P ${hvsph_run_check})
+      list(APPEND hvsph_run_tests hvsph_run_cli_tube_${case})
+    endforeach()
+  endif()
+
+  # A run with a checkpoint inside the cloud-sampling window, continued from it: bit for bit.
+  add_test(NAME hvsph_run_cli_restart
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=restart
+      -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/test-scenes/restart.json
+      -DDIR=${hvsph_run_out}/restart -DFINAL=snapshot_0004.vtu -P ${hvsph_run_check})
+  add_test(NAME hvsph_run_cli_restart_leapfrog
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=restart
+      -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/test-scenes/restart-leapfrog.json
+      -DDIR=${hvsph_run_out}/restart_leapfrog -DFINAL=snapshot_0004.vtu -P ${hvsph_run_check})
+  add_test(NAME hvsph_run_cli_existing
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=existing
+      -DSCENE=${hvsph_scenes}/debris-4-1289.json -DDIR=${hvsph_run_out}/existing
+      "-DARGS=--coarsen|4|--end-time|0.5" -P ${hvsph_run_check})
+  # The same run on 1 and on 2 OpenMP threads: the same final snapshot, byte for byte.
+  add_test(NAME hvsph_run_cli_threads
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=threads
+      -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/test-scenes/restart.json
+      -DDIR=${hvsph_run_out}/threads -DFINAL=snapshot_0004.vtu -P ${hvsph_run_check})
+  list(APPEND hvsph_run_tests hvsph_run_cli_restart hvsph_run_cli_restart_leapfrog
+    hvsph_run_cli_existing hvsph_run_cli_threads)
+
+  # Sedov and Noh at coarse resolution and short end times.
+  # Entries "<scene>:<key>:<coarsen>:<end time>:<scheme>".
+  foreach(entry "sedov-rz:sedov:4:0.02:rz standard ideal-gas"
+      "sedov-3d:sedov:3:0.01:3d standard ideal-gas" "noh-rz:noh:2:0.1:rz standard ideal-gas"
+      "noh-3d:noh:2:0.1:3d standard ideal-gas" "noh-1d:noh:4:0.2:1d standard ideal-gas")
+    string(REPLACE ":" ";" fields "${entry}")
+    list(GET fields 0 scene)
+    list(GET fields 1 key)
+    list(GET fields 2 coarsen)
+    list(GET fields 3 end)
+    list(GET fields 4 scheme)
+    add_test(NAME hvsph_run_cli_${scene}
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=setup -DKEY=${key}
+        "-DSCHEME=${scheme}"
+        -DSCENE=${hvsph_scenes}/${scene}.json -DDIR=${hvsph_run_out}/${scene}
+        "-DARGS=--coarsen|${coarsen}|--end-time|${end}" -P ${hvsph_run_check})
+    list(APPEND hvsph_run_tests hvsph_run_cli_${scene})
+  endforeach()
+  # A scene that asks for no heat flux runs Standard<MonaghanViscosity, NoHeatFlux>.
+  add_test(NAME hvsph_run_cli_sedov-rz-no-heat-flux
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=setup -DKEY=sedov
+      "-DSCHEME=rz standard-no-heat-flux ideal-gas"
+      -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/test-scenes/sedov-rz-no-heat-flux.json
+      -DDIR=${hvsph_run_out}/sedov-rz-no-heat-flux "-DARGS=--coarsen|4|--end-time|0.02"
+      -P ${hvsph_run_check})
+  list(APPEND hvsph_run_tests hvsph_run_cli_sedov-rz-no-heat-flux)
+
+  # VTK (python3-vtk9) opens every output file of runs that wrote .vtu, .pvd, .csv and .json;
+  # skipped only when `import vtk` fails. Debian's python3 is the one with python3-vtk9.
+  find_program(HVSPH_PYTHON3 NAMES python3 HINTS /usr/bin)
+  if(HVSPH_PYTHON3)
+    add_test(NAME hvsph_run_cli_vtk
+      COMMAND ${HVSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs_vtk.py
+        ${hvsph_run_out}/restart ${hvsph_run_out}/tube_seed ${hvsph_run_out}/noh-3d)
+    # The runs whose outputs it reads are its fixtures: `ctest -R vtk` runs them first.
+    set_tests_properties(hvsph_run_cli_restart hvsph_run_cli_tube_seed hvsph_run_cli_noh-3d
+      PROPERTIES FIXTURES_SETUP hvsph_run_outputs)
+    set_tests_properties(hvsph_run_cli_vtk PROPERTIES SKIP_RETURN_CODE 77
+      FIXTURES_REQUIRED hvsph_run_outputs)
+    list(APPEND hvsph_run_tests hvsph_run_cli_vtk)
+  endif()
+
+  set_tests_properties(${hvsph_run_tests} PROPERTIES LABELS cli TIMEOUT 120
+    ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+endif()

@@ -1,0 +1,66 @@
+#pragma once
+// The compiled solver specialisations of hvsph-run: the small dispatch table at the edge of the
+// program. A scene's dimension × interaction × equation of state picks one entry once; the run
+// then has only that entry's types (a scene without heat flux runs hvsph::StandardNoHeatFlux,
+// whose pair loop has no heat-flux term). The interaction's name is its name in the library's
+// table (hvsph/interaction/named.hpp), as in every other program. Each entry is one Solver
+// instantiation, compiled in schemes_<dimension>.cpp.
+#include <string>
+#include <vector>
+
+#include <hvsph/dimension/axisymmetric.hpp>
+#include <hvsph/dimension/cartesian.hpp>
+#include <hvsph/eos/ideal_gas.hpp>
+#include <hvsph/eos/mie_gruneisen.hpp>
+#include <hvsph/interaction/named.hpp>
+
+#include "scene.hpp"
+
+namespace runner {
+
+struct RunOptions;
+
+//! The runner's entry point for one specialisation (run.hpp).
+template <class D, class I, class E>
+int run_scene(const Scene& s, const RunOptions& o);
+
+//! One compiled specialisation.
+struct Scheme {
+  const char* dimension;    //!< 1d, rz, 3d
+  const char* interaction;  //!< the library's name (named.hpp), Scene::scheme_name()
+  const char* eos;          //!< mie-gruneisen, ideal-gas
+  const char* type;         //!< the C++ types, for --list-schemes
+  int (*run)(const Scene&, const RunOptions&);
+
+  std::string name() const { return std::string(dimension) + " " + interaction + " " + eos; }
+};
+
+//! Every compiled specialisation. The instantiations are explicit, in schemes_1d.cpp,
+//! schemes_rz.cpp and schemes_3d.cpp (HVSPH_RUNNER_SCHEMES_* below).
+const std::vector<Scheme>& schemes();
+
+//! The entry for a scene; throws SceneError naming the combination and listing the compiled ones.
+const Scheme& scheme_for(const Scene& s);
+
+}  // namespace runner
+
+// The lists of specialisations, X(dimension type, interaction type, EOS type, dimension, EOS),
+// one per translation unit; schemes.cpp builds the table from the same lists, with the
+// interaction's name from the library (hvsph::interaction_name<I>()).
+#define HVSPH_RUNNER_SCHEMES_1D(X)                                       \
+  X(hvsph::Line, hvsph::StandardSph, hvsph::IdealGas, "1d", "ideal-gas")        \
+  X(hvsph::Line, hvsph::StandardNoHeatFlux, hvsph::IdealGas, "1d", "ideal-gas") \
+  X(hvsph::Line, hvsph::Riemann, hvsph::IdealGas, "1d", "ideal-gas")            \
+  X(hvsph::Line, hvsph::Riemann2, hvsph::IdealGas, "1d", "ideal-gas")
+#define HVSPH_RUNNER_SCHEMES_RZ(X)                                                      \
+  X(hvsph::Axisymmetric, hvsph::StandardSph, hvsph::IdealGas, "rz", "ideal-gas")               \
+  X(hvsph::Axisymmetric, hvsph::StandardNoHeatFlux, hvsph::IdealGas, "rz", "ideal-gas")        \
+  X(hvsph::Axisymmetric, hvsph::Riemann, hvsph::IdealGas, "rz", "ideal-gas")                   \
+  X(hvsph::Axisymmetric, hvsph::StandardSph, hvsph::MieGruneisen, "rz", "mie-gruneisen")       \
+  X(hvsph::Axisymmetric, hvsph::RiemannNoCohesion, hvsph::MieGruneisen, "rz", "mie-gruneisen") \
+  X(hvsph::Axisymmetric, hvsph::Riemann2NoCohesion, hvsph::MieGruneisen, "rz", "mie-gruneisen")
+#define HVSPH_RUNNER_SCHEMES_3D(X)                                                \
+  X(hvsph::Space, hvsph::StandardSph, hvsph::IdealGas, "3d", "ideal-gas")            \
+  X(hvsph::Space, hvsph::Riemann, hvsph::IdealGas, "3d", "ideal-gas")                \
+  X(hvsph::Space, hvsph::StandardSph, hvsph::MieGruneisen, "3d", "mie-gruneisen")    \
+  X(hvsph::Space, hvsph::RiemannNoCohesion, hvsph::MieGruneisen, "3d", "mie-gruneisen")
