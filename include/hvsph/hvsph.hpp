@@ -9,6 +9,7 @@
 #include "hvsph/interaction/pair.hpp"
 #include "hvsph/interaction/standard.hpp"
 #include "hvsph/interaction/riemann_contact.hpp"
+#include "hvsph/interaction/named.hpp"
 #include "hvsph/neighbour/cell_list.hpp"
 #include "hvsph/neighbour/neighbour_codes.hpp"
 #include "hvsph/particles.hpp"
