@@ -353,11 +353,8 @@ void add(const std::string& name, void (*function)(benchmark::State&, Rates), Ra
 
 const bool registered = [] {
   add("standard", &baseline<hvsph::Standard<>>, &rates_standard, true);
-  add("standard-noheat", &baseline<hvsph::StandardNoHeatFlux>,
-      &rates_standard_noheat, false);
-  add("standard-novisc",
-      &baseline<hvsph::StandardNoViscosity>,
-      &rates_standard_novisc, false);
+  add("standard-noheat", &baseline<hvsph::StandardNoHeatFlux>, &rates_standard_noheat, false);
+  add("standard-novisc", &baseline<hvsph::StandardNoViscosity>, &rates_standard_novisc, false);
   return true;
 }();
 

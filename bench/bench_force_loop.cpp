@@ -27,7 +27,6 @@ void rates_1d(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(rates_1d<hvsph::Standard<>>)->ArgsProduct({{1000, 100000}, {120, 145}});
-BENCHMARK(rates_1d<hvsph::StandardNoDissipation>)
-    ->ArgsProduct({{1000, 100000}, {120, 145}});
+BENCHMARK(rates_1d<hvsph::StandardNoDissipation>)->ArgsProduct({{1000, 100000}, {120, 145}});
 BENCHMARK(rates_1d<hvsph::Riemann>)->ArgsProduct({{1000, 100000}, {120, 145}});
 BENCHMARK(rates_1d<hvsph::Riemann2>)->ArgsProduct({{1000, 100000}, {120, 145}});

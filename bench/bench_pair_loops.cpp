@@ -118,7 +118,7 @@ void add_scheme(const std::string& scheme, bool two_threads) {
 
 template <class D>
 void add_geometry() {
-  add_scheme<D, hvsph::StandardSph>("standard", true);
+  add_scheme<D, hvsph::Standard<>>("standard", true);
   add_scheme<D, hvsph::StandardNoHeatFlux>("standard-noheat", false);
   add_scheme<D, hvsph::StandardNoViscosity>("standard-novisc", false);
   add_scheme<D, hvsph::StandardNoDissipation>("standard-none", false);
@@ -130,13 +130,13 @@ const bool registered = [] {
   add_geometry<Space>();
   // Terms switched off at run time, against the same terms compiled out (standard-noheat,
   // standard-novisc above): the issue asks the first to be as fast as the second (within 2 %).
-  add<Space, hvsph::StandardSph>(
+  add<Space, hvsph::Standard<>>(
       "standard-ac0",
-      hvsph::StandardSph{hvsph::MonaghanViscosity{}, hvsph::ArtificialConductivity(0.0)})
+      hvsph::Standard<>{hvsph::MonaghanViscosity{}, hvsph::ArtificialConductivity(0.0)})
       ->Args({100000, 120, 1});
-  add<Space, hvsph::StandardSph>(
+  add<Space, hvsph::Standard<>>(
       "standard-visc0",
-      hvsph::StandardSph{hvsph::MonaghanViscosity(0.0, 0.0), hvsph::ArtificialConductivity{}})
+      hvsph::Standard<>{hvsph::MonaghanViscosity(0.0, 0.0), hvsph::ArtificialConductivity{}})
       ->Args({100000, 120, 1});
   add_geometry<Axisymmetric>();
   add_geometry<Line>();

@@ -98,12 +98,12 @@ void check_rz_conservation() {
 }  // namespace
 
 TEST_CASE_TEMPLATE("RZ: the rates conserve axial momentum and total energy to round-off", I,
-                   hvsph::StandardSph, hvsph::Riemann, hvsph::Riemann2) {
+                   hvsph::Standard<>, hvsph::Riemann, hvsph::Riemann2) {
   check_rz_conservation<I>();
 }
 
 TEST_CASE_TEMPLATE("RZ: a homologous flow v = a x has dρ/dt = -3aρ, at the axis too", I,
-                   hvsph::StandardSph, hvsph::Riemann, hvsph::Riemann2) {
+                   hvsph::Standard<>, hvsph::Riemann, hvsph::Riemann2) {
   check_homologous_divergence<I>(0.3);
 }
 
@@ -124,7 +124,7 @@ TEST_CASE("RZ: a uniform gas at rest is in exact equilibrium down to the axis") 
 }
 
 TEST_CASE_TEMPLATE("RZ: a flow converging on the axis never carries a particle across it", I,
-                   hvsph::StandardSph, hvsph::Riemann) {
+                   hvsph::Standard<>, hvsph::Riemann) {
   // Cylindrical Noh-like implosion (Noh 1987): v_r = -1 toward the axis, cold gas.
   const auto inward = [](const Eigen::Vector2d&) { return Eigen::Vector2d(0.0, -1.0); };
   auto rings = ring_lattice(12, 16, inward);
@@ -141,8 +141,8 @@ TEST_CASE_TEMPLATE("RZ: a flow converging on the axis never carries a particle a
   CHECK(solver.budget().mass == doctest::Approx(initial.mass).epsilon(1e-14));
 }
 
-TEST_CASE_TEMPLATE("RZ: mass exact, axial momentum and energy kept in a collision of two rings",
-                   I, hvsph::StandardSph, hvsph::Riemann, hvsph::Riemann2) {
+TEST_CASE_TEMPLATE("RZ: mass exact, axial momentum and energy kept in a collision of two rings", I,
+                   hvsph::Standard<>, hvsph::Riemann, hvsph::Riemann2) {
   // Two gas cylinders (z < 1 moving +z, z > 1 at rest) on the axis, like a projectile on a plate.
   const auto field = [](const Eigen::Vector2d& x) {
     return Eigen::Vector2d(x[0] < 1.0 ? 1.0 : 0.0, 0.0);

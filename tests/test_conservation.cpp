@@ -40,7 +40,6 @@ using hvsph::Riemann2;
 using hvsph::Standard;
 using hvsph::StandardNoDissipation;
 using hvsph::StandardNoHeatFlux;
-using hvsph::StandardSph;
 
 namespace {
 
@@ -79,8 +78,8 @@ double mass_in_id_order(const Particles<Line>& p) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("evaluate_rates conserves momentum and total energy to round-off", I,
-                   StandardSph, StandardNoDissipation, StandardNoHeatFlux, Riemann, Riemann2) {
+TEST_CASE_TEMPLATE("evaluate_rates conserves momentum and total energy to round-off", I, Standard<>,
+                   StandardNoDissipation, StandardNoHeatFlux, Riemann, Riemann2) {
   for (const std::uint32_t seed : {3u, 17u, 99u}) {
     CAPTURE(seed);
     SolverOf<I> solver(random_particles(seed), {IdealGas(1.4)}, I{});
@@ -104,7 +103,7 @@ TEST_CASE_TEMPLATE("evaluate_rates conserves momentum and total energy to round-
   }
 }
 
-TEST_CASE_TEMPLATE("50 steps: mass exact, momentum and total energy conserved", I, StandardSph,
+TEST_CASE_TEMPLATE("50 steps: mass exact, momentum and total energy conserved", I, Standard<>,
                    StandardNoDissipation, StandardNoHeatFlux, Riemann, Riemann2) {
   const Particles<Line> initial = random_particles(5u);
   SolverOf<I> solver(initial, {IdealGas(1.4)}, I{});
@@ -139,12 +138,12 @@ TEST_CASE_TEMPLATE("50 steps: mass exact, momentum and total energy conserved", 
 }
 
 TEST_CASE("run_until lands exactly on the end time and calls on_step once per step") {
-  SolverOf<StandardSph> solver(random_particles(8u), {IdealGas(1.4)});
+  SolverOf<Standard<>> solver(random_particles(8u), {IdealGas(1.4)});
   std::size_t calls = 0;
   double last_time = 0.0;
   bool increasing = true;
   const double t1 = 0.0123456789;
-  solver.run_until(t1, [&](const SolverOf<StandardSph>& s, const hvsph::TimeStepInfo& info) {
+  solver.run_until(t1, [&](const SolverOf<Standard<>>& s, const hvsph::TimeStepInfo& info) {
     ++calls;
     increasing = increasing && s.time() > last_time && info.dt > 0.0;
     last_time = s.time();
@@ -183,7 +182,7 @@ TEST_CASE("step(dt_max) never exceeds dt_max; time steps are positive and bounde
 }
 
 TEST_CASE("Solver constructor rejects bad input, naming the field") {
-  using S = SolverOf<StandardSph>;
+  using S = SolverOf<Standard<>>;
   {  // material index out of range
     Particles<Line> p = random_particles(1u, 10);
     p.material[7] = 1;

@@ -95,10 +95,9 @@ void check_coarse_cloud(double spacing) {
   CHECK(result.velocities.projectile_centre < scene.velocity);
 }
 
-
 }  // namespace
 
-TEST_CASE_TEMPLATE("a coarse 4-1289 in RZ stays physical and conservative", I, hvsph::StandardSph,
+TEST_CASE_TEMPLATE("a coarse 4-1289 in RZ stays physical and conservative", I, hvsph::Standard<>,
                    hvsph::RiemannNoCohesion, hvsph::Riemann2NoCohesion) {
   check_coarse_cloud<hvsph::Axisymmetric, I>(0.6);
 }

@@ -154,17 +154,11 @@ TEST_CASE("a 1D Riemann2 shock tube is bit-reproducible, whatever the thread cou
 TEST_CASE("an RZ two-material impact is bit-reproducible, whatever the thread count") {
   SUBCASE("riemann") { check_deterministic(impact_run<hvsph::RiemannNoCohesion>); }
   SUBCASE("riemann2") { check_deterministic(impact_run<hvsph::Riemann2NoCohesion>); }
-  SUBCASE("standard") {
-    check_deterministic(
-        impact_run<hvsph::StandardSph>);
-  }
+  SUBCASE("standard") { check_deterministic(impact_run<hvsph::Standard<>>); }
 }
 
 TEST_CASE("a 3D gas cube is bit-reproducible, whatever the thread count (symmetric pass)") {
-  SUBCASE("standard") {
-    check_deterministic(
-        cube_run<hvsph::StandardSph>);
-  }
+  SUBCASE("standard") { check_deterministic(cube_run<hvsph::Standard<>>); }
   SUBCASE("riemann") { check_deterministic(cube_run<hvsph::Riemann>); }
   SUBCASE("riemann2") { check_deterministic(cube_run<hvsph::Riemann2>); }
 }

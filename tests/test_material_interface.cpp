@@ -16,7 +16,6 @@
 
 namespace {
 
-
 template <class I>
 void check_interface() {
   const double spacing = 0.2, velocity = 6.7;
@@ -67,7 +66,7 @@ void check_interface() {
 }  // namespace
 
 TEST_CASE_TEMPLATE("two materials do not interpenetrate and meet at the impedance-match pressure",
-                   I, hvsph::StandardSph, hvsph::RiemannKinematicNoCohesion) {
+                   I, hvsph::Standard<>, hvsph::RiemannKinematicNoCohesion) {
   check_interface<I>();
 }
 

@@ -9,7 +9,6 @@
 #include <hvsph/scene/debris_cloud.hpp>
 #include <hvsph/scene/plate_impact.hpp>
 #include <hvsph/scene/shock_tube_run.hpp>
-
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -19,7 +18,9 @@
 namespace {
 
 // The aliases next to Standard (interaction/standard.hpp).
-static_assert(std::is_same_v<hvsph::StandardSph, hvsph::Standard<>>);
+static_assert(
+    std::is_same_v<hvsph::Standard<>,
+                   hvsph::Standard<hvsph::MonaghanViscosity, hvsph::ArtificialConductivity>>);
 static_assert(std::is_same_v<hvsph::StandardNoHeatFlux,
                              hvsph::Standard<hvsph::MonaghanViscosity, hvsph::NoHeatFlux>>);
 static_assert(std::is_same_v<hvsph::StandardNoViscosity,
@@ -37,11 +38,11 @@ static_assert(std::string_view(hvsph::interaction_name<hvsph::StandardNoHeatFlux
 //! The name with_interaction_named gives `f` for `name`, and that it gave the entry of its type.
 template <class List = hvsph::NamedInteractions>
 std::string dispatched(const std::string& name) {
-  return hvsph::with_interaction_named<List>(
-      name, []<class I>(const hvsph::NamedInteraction<I>& entry) {
-        CHECK(&entry == &hvsph::named_interaction<I>());
-        return std::string(hvsph::interaction_name<I>());
-      });
+  const auto name_of = []<class I>(const hvsph::NamedInteraction<I>& entry) {
+    CHECK(&entry == &hvsph::named_interaction<I>());
+    return std::string(hvsph::interaction_name<I>());
+  };
+  return hvsph::with_interaction_named<List>(name, name_of);
 }
 
 std::string message_of(const std::string& name, const char* parameter) {
@@ -89,7 +90,7 @@ TEST_CASE("named: every name once, each with a description, and the dispatch fin
 
 TEST_CASE("named: the variants' names say what they are") {
   using hvsph::interaction_name;
-  CHECK(std::string(interaction_name<hvsph::StandardSph>()) == "standard");
+  CHECK(std::string(interaction_name<hvsph::Standard<>>()) == "standard");
   CHECK(std::string(interaction_name<hvsph::Riemann>()) == "riemann");  // the seed's acoustic p*
   CHECK(std::string(interaction_name<hvsph::RiemannKinematic>()) == "riemann-kc");
   CHECK(std::string(interaction_name<hvsph::Riemann2>()) == "riemann2");
@@ -104,8 +105,8 @@ TEST_CASE("named: an unknown name names the parameter, the value and the valid n
         "--interaction: unknown interaction 'riemann-acoustic' (known: standard, riemann, "
         "riemann-kc, riemann2)");
   // A name of the table that the subset does not compile is unknown to it.
-  CHECK(message_of("riemann-nc", "interaction.scheme").starts_with(
-      "interaction.scheme: unknown interaction 'riemann-nc' (known: "));
+  CHECK(message_of("riemann-nc", "interaction.scheme")
+            .starts_with("interaction.scheme: unknown interaction 'riemann-nc' (known: "));
   CHECK_THROWS_AS(hvsph::require_scheme_named<hvsph::DebrisCloudInteractions>("riemann2-kc"),
                   std::invalid_argument);
   CHECK_NOTHROW(hvsph::require_scheme_named<hvsph::DebrisCloudInteractions>("riemann-nc"));

@@ -32,9 +32,8 @@ using hvsph::Standard;
 using hvsph::StandardNoDissipation;
 using hvsph::StandardNoHeatFlux;
 using hvsph::StandardNoViscosity;
-using hvsph::StandardSph;
 
-static_assert(hvsph::PairInteraction<StandardSph, Line>);
+static_assert(hvsph::PairInteraction<Standard<>, Line>);
 static_assert(hvsph::PairInteraction<StandardNoDissipation, Line>);
 static_assert(hvsph::PairInteraction<StandardNoHeatFlux, Line>);
 static_assert(hvsph::PairInteraction<Riemann, Line>);
@@ -122,7 +121,7 @@ PairRates<I> rates_of(const I& interaction, const Particle& a, const Particle& b
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("pair conserves momentum and total energy to round-off", I, StandardSph,
+TEST_CASE_TEMPLATE("pair conserves momentum and total energy to round-off", I, Standard<>,
                    StandardNoDissipation, StandardNoHeatFlux, Riemann, Riemann2) {
   const I interaction{};
   int k = 0;
@@ -156,7 +155,7 @@ struct RateOnly {
   static constexpr bool needs_gradients = false;
   template <class D>
   using State = hvsph::PairState<D>;
-  StandardSph inner{};
+  Standard<> inner{};
   template <class D>
   PairRate<D> rate(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
     return inner.rate(i, j, g);
@@ -179,7 +178,7 @@ bool close(double a, double b, double relative) {
 }
 
 TEST_CASE_TEMPLATE("rates_of_pair: both rates of one evaluation are rate(i, j) and rate(j, i)", I,
-                   StandardSph, StandardNoDissipation, StandardNoHeatFlux, StandardNoViscosity,
+                   Standard<>, StandardNoDissipation, StandardNoHeatFlux, StandardNoViscosity,
                    Riemann, Riemann2, hvsph::RiemannKinematic, hvsph::RiemannNoCohesion,
                    hvsph::Riemann2NoCohesion, RateOnly) {
   const I interaction{};
@@ -209,7 +208,7 @@ TEST_CASE_TEMPLATE("rates_of_pair: both rates of one evaluation are rate(i, j) a
 }
 
 TEST_CASE_TEMPLATE("Standard density rate: sign of the closing speed, pair-symmetric (seed eq. 4)",
-                   I, StandardSph, StandardNoDissipation, StandardNoHeatFlux) {
+                   I, Standard<>, StandardNoDissipation, StandardNoHeatFlux) {
   // Compression raises ρ: for an approaching pair dρ/dt > 0 on both sides, receding < 0;
   // and ρ_j dρ_i / (ρ_i m_j) = ρ_i dρ_j / (ρ_j m_i) (both equal the pair's divergence term).
   const I interaction{};
@@ -390,11 +389,13 @@ TEST_CASE("MonaghanViscosity: zero for receding pairs, positive for approaching,
                       geometry(V(a.x), a.h, V(b.x), b.h)) == 0.0);
   // grows with the approach speed
   b.v = a.v - 0.1;
-  const double slow = visc.pi<Line>(state_of<StandardNoHeatFlux>(a), state_of<StandardNoHeatFlux>(b),
-                                    geometry(V(a.x), a.h, V(b.x), b.h));
+  const double slow =
+      visc.pi<Line>(state_of<StandardNoHeatFlux>(a), state_of<StandardNoHeatFlux>(b),
+                    geometry(V(a.x), a.h, V(b.x), b.h));
   b.v = a.v - 1.0;
-  const double fast = visc.pi<Line>(state_of<StandardNoHeatFlux>(a), state_of<StandardNoHeatFlux>(b),
-                                    geometry(V(a.x), a.h, V(b.x), b.h));
+  const double fast =
+      visc.pi<Line>(state_of<StandardNoHeatFlux>(a), state_of<StandardNoHeatFlux>(b),
+                    geometry(V(a.x), a.h, V(b.x), b.h));
   CHECK(slow > 0.0);
   CHECK(fast > slow);
 }
@@ -417,7 +418,7 @@ TEST_CASE("ArtificialConductivity: antisymmetric energy exchange from hot to col
   const ArtificialConductivity cond{};
   for (const auto& [a0, b0] : sample_pairs()) {
     Particle a = a0, b = b0;
-    const auto sa = state_of<StandardSph>(a), sb = state_of<StandardSph>(b);
+    const auto sa = state_of<Standard<>>(a), sb = state_of<Standard<>>(b);
     const PairGeometry<Line> gab = geometry(sa.x, a.h, sb.x, b.h);
     const PairGeometry<Line> gba = geometry(sb.x, b.h, sa.x, a.h);
     const double qa = a.m * cond.energy_rate<Line>(sa, sb, gab);
@@ -433,7 +434,7 @@ TEST_CASE("ArtificialConductivity: antisymmetric energy exchange from hot to col
   // equal e: nothing flows
   Particle a = sample_pairs()[0].first, b = sample_pairs()[0].second;
   b.e = a.e;
-  CHECK(cond.energy_rate<Line>(state_of<StandardSph>(a), state_of<StandardSph>(b),
+  CHECK(cond.energy_rate<Line>(state_of<Standard<>>(a), state_of<Standard<>>(b),
                                geometry(V(a.x), a.h, V(b.x), b.h)) == 0.0);
 }
 
@@ -470,12 +471,13 @@ TEST_CASE("viscosity and conductivity constructors reject bad parameters") {
 }
 
 TEST_CASE("PairState: a state whose 1/ρ was not set makes the rates NaN, not silently wrong") {
-  hvsph::PairState<Line> a = state_of<StandardSph>({0.0, 0.4, 0.7, 1.3, 2.1, 1.9, 1.4, 0.11});
-  const hvsph::PairState<Line> b = state_of<StandardSph>({0.08, -0.25, 0.35, 0.6, 0.9, 0.35, 0.95, 0.16});
+  hvsph::PairState<Line> a = state_of<Standard<>>({0.0, 0.4, 0.7, 1.3, 2.1, 1.9, 1.4, 0.11});
+  const hvsph::PairState<Line> b =
+      state_of<Standard<>>({0.08, -0.25, 0.35, 0.6, 0.9, 0.35, 0.95, 0.16});
   const PairGeometry<Line> g = geometry(a.x, 0.11, b.x, 0.16);
-  CHECK(std::isfinite(StandardSph{}.rate(a, b, g).dv[0]));
+  CHECK(std::isfinite(Standard<>{}.rate(a, b, g).dv[0]));
   a.inverse_rho = hvsph::PairState<Line>{}.inverse_rho;  // as a state built by hand without it
   CHECK(std::isnan(a.inverse_rho));
-  CHECK(std::isnan(StandardSph{}.rate(a, b, g).dv[0]));
+  CHECK(std::isnan(Standard<>{}.rate(a, b, g).dv[0]));
   CHECK(std::isnan(hvsph::Riemann{}.rate(a, b, g).dv[0]));
 }

@@ -27,13 +27,12 @@ using hvsph::Riemann;
 using hvsph::Riemann2;
 using hvsph::ShockTube;
 using hvsph::Standard;
-using hvsph::StandardSph;
 
 namespace {
 
 template <class I>
 std::string name_of() {
-  if constexpr (std::is_same_v<I, StandardSph>) return "standard";
+  if constexpr (std::is_same_v<I, Standard<>>) return "standard";
   else if constexpr (std::is_same_v<I, Riemann>) return "riemann";
   else return "riemann2";
 }
@@ -41,7 +40,7 @@ std::string name_of() {
 //! The project's acceptance targets for L1(ρ) on Sod at 1000 particles.
 template <class I>
 double sod_l1_rho_target() {
-  if constexpr (std::is_same_v<I, StandardSph>) return 0.008;
+  if constexpr (std::is_same_v<I, Standard<>>) return 0.008;
   else if constexpr (std::is_same_v<I, Riemann>) return 0.015;
   else return 0.006;
 }
@@ -69,7 +68,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 TEST_CASE_TEMPLATE("Sod, 1000 particles: L1(rho) within target, energy conserved", I,
-                   StandardSph, Riemann, Riemann2) {
+                   Standard<>, Riemann, Riemann2) {
   const ShockTube tube{};
   REQUIRE(tube.particles == 1000);
   const hvsph::ShockTubeResult r =
@@ -87,7 +86,7 @@ TEST_CASE_TEMPLATE("Sod, 1000 particles: L1(rho) within target, energy conserved
 }
 
 TEST_CASE_TEMPLATE("seed tube (gamma 3, 0.3 | 0.1 GPa), 1600 particles: star-state plateau", I,
-                   StandardSph, Riemann, Riemann2) {
+                   Standard<>, Riemann, Riemann2) {
   const ShockTube tube = seed_tube();
   const hvsph::ExactRiemann exact = tube.exact();
   // docs/physics.md §4: p* = 0.18592 GPa, u* = 0.11419 km/s

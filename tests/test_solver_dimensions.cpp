@@ -11,7 +11,6 @@
 
 namespace {
 
-
 using test_support::lattice;
 
 template <class D, class I>
@@ -58,14 +57,14 @@ void check_uniform_rest(int cells) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("rates conserve momentum and energy in 1D, 2D and 3D", I, hvsph::StandardSph,
+TEST_CASE_TEMPLATE("rates conserve momentum and energy in 1D, 2D and 3D", I, hvsph::Standard<>,
                    hvsph::Riemann, hvsph::RiemannKinematic, hvsph::Riemann2) {
   check_conservation<hvsph::Line, I>(60);
   check_conservation<hvsph::Plane, I>(14);
   check_conservation<hvsph::Space, I>(7);
 }
 
-TEST_CASE_TEMPLATE("a uniform gas at rest stays at rest in 1D, 2D and 3D", I, hvsph::StandardSph,
+TEST_CASE_TEMPLATE("a uniform gas at rest stays at rest in 1D, 2D and 3D", I, hvsph::Standard<>,
                    hvsph::Riemann, hvsph::Riemann2) {
   check_uniform_rest<hvsph::Line, I>(40);
   check_uniform_rest<hvsph::Plane, I>(20);

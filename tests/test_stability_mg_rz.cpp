@@ -107,7 +107,7 @@ struct Runner {
   RzRun (*run)(const RzCase&);
 };
 const std::vector<Runner> runners{
-    {"standard", &run_rz<hvsph::StandardSph>},
+    {"standard", &run_rz<hvsph::Standard<>>},
     {"riemann", &run_rz<hvsph::RiemannNoCohesion>},
     {"riemann-kc", &run_rz<hvsph::RiemannKinematicNoCohesion>},
     {"riemann2", &run_rz<hvsph::Riemann2NoCohesion>},

@@ -336,30 +336,31 @@ constexpr double not_resolved = std::numeric_limits<double>::quiet_NaN();
 // 3D at Δ = 0.12 does not resolve the spherical shock (ρ_post below the exact pre-shock 16 at
 // r = 0.2, so the half-way level is never crossed, or, without heat flux, crossed at 0.28).
 TEST_CASE("noh planar 1D") {
-  check_noh<Line, hvsph::StandardSph>("noh-planar", "standard", {4.4, 4.9, 0.180, 0.198, 3.7, 0.65, 1e-4});
+  check_noh<Line, hvsph::Standard<>>("noh-planar", "standard",
+                                     {4.4, 4.9, 0.180, 0.198, 3.7, 0.65, 1e-4});
   check_noh<Line, hvsph::StandardNoHeatFlux>("noh-planar", "standard-noheat",
-                              {4.6, 5.1, 0.175, 0.193, 2.5, 1.2, 1e-4});
+                                             {4.6, 5.1, 0.175, 0.193, 2.5, 1.2, 1e-4});
   // Riemann (acoustic contact on a gas with c0 = 1e-4): under-compressed, the shock 40 % ahead.
   check_noh<Line, hvsph::Riemann>("noh-planar", "riemann",
                                   {2.1, 2.4, 0.27, 0.295, 2.0, 0.6, 1.6e-4});
 }
 TEST_CASE("noh cylindrical RZ") {
-  check_noh<Axisymmetric, hvsph::StandardSph>("noh-cyl", "standard",
-                                       {13.0, 14.4, 0.215, 0.235, 13.0, 0.75, 0.035});
+  check_noh<Axisymmetric, hvsph::Standard<>>("noh-cyl", "standard",
+                                             {13.0, 14.4, 0.215, 0.235, 13.0, 0.75, 0.035});
   check_noh<Axisymmetric, hvsph::StandardNoHeatFlux>("noh-cyl", "standard-noheat",
-                                      {12.0, 13.2, 0.222, 0.242, 4.6, 3.1, 0.0165});
+                                                     {12.0, 13.2, 0.222, 0.242, 4.6, 3.1, 0.0165});
   // Documented failure: a ring in the cold inflow next to the held end goes to ρ < 0.
   check_noh<Axisymmetric, hvsph::Riemann>("noh-cyl", "riemann", {}, negative_rho);
   // The free-ended slab (it failed, a ring on the axis jetting out of the end, before the RZ
   // pair mass was regularised near the axis).
-  check_noh<Axisymmetric, hvsph::StandardSph>("noh-cyl-free-ends", "standard",
-                                       {12.5, 13.9, 0.215, 0.235, 12.0, 0.75, 2e-5}, nullptr, true);
+  check_noh<Axisymmetric, hvsph::Standard<>>(
+      "noh-cyl-free-ends", "standard", {12.5, 13.9, 0.215, 0.235, 12.0, 0.75, 2e-5}, nullptr, true);
 }
 TEST_CASE("noh spherical 3D") {
-  check_noh<Space, hvsph::StandardSph>("noh-sph", "standard",
-                                {12.9, 14.3, not_resolved, 0, 13.2, 1.08, 1.5e-5});
+  check_noh<Space, hvsph::Standard<>>("noh-sph", "standard",
+                                      {12.9, 14.3, not_resolved, 0, 13.2, 1.08, 1.5e-5});
   check_noh<Space, hvsph::StandardNoHeatFlux>("noh-sph", "standard-noheat",
-                               {10.7, 11.9, not_resolved, 0, 8.5, 2.2, 1.6e-5});
+                                              {10.7, 11.9, not_resolved, 0, 8.5, 2.2, 1.6e-5});
   check_noh<Space, hvsph::Riemann>("noh-sph", "riemann",
                                    {8.3, 9.3, not_resolved, 0, 7.1, 0.84, 1.9e-4});
 }
@@ -385,7 +386,7 @@ void check_sedov(const char* interaction, double shock_tolerance, double energy_
 //   riemann          1800  FAILS at t = 0.024 in the cold gas ahead of the shock (ρ < 0, or since
 //                          the regularised RZ pair mass a non-finite v)
 TEST_CASE("noh sedov RZ") {
-  check_sedov<hvsph::StandardSph>("standard", 0.03, 4e-4);
+  check_sedov<hvsph::Standard<>>("standard", 0.03, 4e-4);
   check_sedov<hvsph::StandardNoHeatFlux>("standard-noheat", 0.03, 1, negative_rho);
   check_sedov<hvsph::Riemann>("riemann", 0.03, 1, "non-finite");
 }
@@ -442,7 +443,7 @@ const hvsph::SedovBlast& sedov_3d_setup() {
 const Outcome& sedov_3d() {
   static const Outcome o = [] {
     one_thread();
-    return run_sedov<Space, hvsph::StandardSph>(sedov_3d_setup());
+    return run_sedov<Space, hvsph::Standard<>>(sedov_3d_setup());
   }();
   return o;
 }

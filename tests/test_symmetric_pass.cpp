@@ -16,7 +16,6 @@
 
 namespace {
 
-
 //! Jittered (unequal h, so the pairs are listed with either particle), moving, ρ and e random.
 template <class D>
 hvsph::Particles<D> lattice(int cells, std::uint32_t seed) {
@@ -116,8 +115,8 @@ typename D::Vector total_momentum_rate(const hvsph::Particles<D>& p,
 }  // namespace
 
 TEST_CASE_TEMPLATE("the symmetric pass gives the rates of a per-particle gather (1D, 3D)", I,
-                   hvsph::StandardSph, hvsph::StandardNoHeatFlux, hvsph::StandardNoDissipation, hvsph::Riemann, hvsph::RiemannKinematic,
-                   hvsph::RiemannNoCohesion) {
+                   hvsph::Standard<>, hvsph::StandardNoHeatFlux, hvsph::StandardNoDissipation,
+                   hvsph::Riemann, hvsph::RiemannKinematic, hvsph::RiemannNoCohesion) {
   check_against_gather<hvsph::Line, I>(300);
   check_against_gather<hvsph::Space, I>(9);
 }

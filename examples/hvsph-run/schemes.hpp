@@ -47,20 +47,20 @@ const Scheme& scheme_for(const Scene& s);
 // The lists of specialisations, X(dimension type, interaction type, EOS type, dimension, EOS),
 // one per translation unit; schemes.cpp builds the table from the same lists, with the
 // interaction's name from the library (hvsph::interaction_name<I>()).
-#define HVSPH_RUNNER_SCHEMES_1D(X)                                       \
-  X(hvsph::Line, hvsph::StandardSph, hvsph::IdealGas, "1d", "ideal-gas")        \
+#define HVSPH_RUNNER_SCHEMES_1D(X)                                              \
+  X(hvsph::Line, hvsph::Standard<>, hvsph::IdealGas, "1d", "ideal-gas")         \
   X(hvsph::Line, hvsph::StandardNoHeatFlux, hvsph::IdealGas, "1d", "ideal-gas") \
   X(hvsph::Line, hvsph::Riemann, hvsph::IdealGas, "1d", "ideal-gas")            \
   X(hvsph::Line, hvsph::Riemann2, hvsph::IdealGas, "1d", "ideal-gas")
-#define HVSPH_RUNNER_SCHEMES_RZ(X)                                                      \
-  X(hvsph::Axisymmetric, hvsph::StandardSph, hvsph::IdealGas, "rz", "ideal-gas")               \
+#define HVSPH_RUNNER_SCHEMES_RZ(X)                                                             \
+  X(hvsph::Axisymmetric, hvsph::Standard<>, hvsph::IdealGas, "rz", "ideal-gas")                \
   X(hvsph::Axisymmetric, hvsph::StandardNoHeatFlux, hvsph::IdealGas, "rz", "ideal-gas")        \
   X(hvsph::Axisymmetric, hvsph::Riemann, hvsph::IdealGas, "rz", "ideal-gas")                   \
-  X(hvsph::Axisymmetric, hvsph::StandardSph, hvsph::MieGruneisen, "rz", "mie-gruneisen")       \
+  X(hvsph::Axisymmetric, hvsph::Standard<>, hvsph::MieGruneisen, "rz", "mie-gruneisen")        \
   X(hvsph::Axisymmetric, hvsph::RiemannNoCohesion, hvsph::MieGruneisen, "rz", "mie-gruneisen") \
   X(hvsph::Axisymmetric, hvsph::Riemann2NoCohesion, hvsph::MieGruneisen, "rz", "mie-gruneisen")
-#define HVSPH_RUNNER_SCHEMES_3D(X)                                                \
-  X(hvsph::Space, hvsph::StandardSph, hvsph::IdealGas, "3d", "ideal-gas")            \
-  X(hvsph::Space, hvsph::Riemann, hvsph::IdealGas, "3d", "ideal-gas")                \
-  X(hvsph::Space, hvsph::StandardSph, hvsph::MieGruneisen, "3d", "mie-gruneisen")    \
+#define HVSPH_RUNNER_SCHEMES_3D(X)                                               \
+  X(hvsph::Space, hvsph::Standard<>, hvsph::IdealGas, "3d", "ideal-gas")         \
+  X(hvsph::Space, hvsph::Riemann, hvsph::IdealGas, "3d", "ideal-gas")            \
+  X(hvsph::Space, hvsph::Standard<>, hvsph::MieGruneisen, "3d", "mie-gruneisen") \
   X(hvsph::Space, hvsph::RiemannNoCohesion, hvsph::MieGruneisen, "3d", "mie-gruneisen")

@@ -4,7 +4,7 @@
 // program (shock_tube, plate_impact, debris_cloud, hvsph-run) and study uses it, each for the
 // subset it compiles, so a name means the same type everywhere.
 //
-//   using Mine = hvsph::InteractionList<hvsph::StandardSph, hvsph::Riemann2>;
+//   using Mine = hvsph::InteractionList<hvsph::Standard<>, hvsph::Riemann2>;
 //   hvsph::with_interaction_named<Mine>(name, [&]<class I>(const hvsph::NamedInteraction<I>&) {
 //     hvsph::Solver<hvsph::Line, hvsph::CubicBSpline, I, hvsph::IdealGas> solver(...);
 //   }, "--interaction");
@@ -36,7 +36,7 @@ struct NamedInteraction {
 //! `2` limited linear reconstruction, `-kc` the kinematic continuity of seed eq. (4), `-nc` no
 //! contact cohesion (p* ≥ min(p_i, p_j), NoContactCohesion).
 inline constexpr std::tuple named_interactions{
-    NamedInteraction<StandardSph>{
+    NamedInteraction<Standard<>>{
         "standard",
         "seed eqs. (4)-(6), Monaghan viscosity (alpha 1, beta 2), artificial conductivity"},
     NamedInteraction<StandardNoHeatFlux>{"standard-no-heat-flux",

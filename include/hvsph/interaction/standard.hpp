@@ -176,10 +176,8 @@ struct Standard {
   }
 };
 
-// The named variants (their run-time names: hvsph/interaction/named.hpp).
-//! `standard`: Monaghan viscosity and artificial conductivity, the seed's comparison scheme
-//! (the same type as Standard<>).
-using StandardSph = Standard<MonaghanViscosity, ArtificialConductivity>;
+// The variants of Standard by name (Standard<> itself, Monaghan viscosity and artificial
+// conductivity, is `standard`; the run-time names: hvsph/interaction/named.hpp).
 //! `standard-no-heat-flux`: Monaghan viscosity, the heat-flux term compiled out.
 using StandardNoHeatFlux = Standard<MonaghanViscosity, NoHeatFlux>;
 //! Artificial conductivity alone, the viscosity term compiled out.

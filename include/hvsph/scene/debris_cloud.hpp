@@ -170,8 +170,8 @@ inline SolverSettings debris_cloud_settings() {
 //! The interactions the debris_cloud example compiles, by their names of
 //! hvsph/interaction/named.hpp; its default is `riemann-nc` (RiemannNoCohesion).
 using DebrisCloudInteractions =
-    InteractionList<StandardSph, RiemannNoCohesion, RiemannKinematicNoCohesion,
-                    Riemann2NoCohesion, Riemann>;
+    InteractionList<Standard<>, RiemannNoCohesion, RiemannKinematicNoCohesion, Riemann2NoCohesion,
+                    Riemann>;
 
 //! Runs `scene` in geometry D with interaction I. Time is counted from first contact (the
 //! projectile starts half a spacing before the plate). on_snapshot(solver, time_after_contact,

@@ -117,7 +117,7 @@ ShockTubeResult simulate_shock_tube(const ShockTube& tube, Interaction interacti
 //! The interactions the shock-tube examples and studies compile, by their names of
 //! hvsph/interaction/named.hpp.
 using ShockTubeInteractions =
-    InteractionList<StandardSph, Riemann, RiemannKinematic, Riemann2, Riemann2Kinematic>;
+    InteractionList<Standard<>, Riemann, RiemannKinematic, Riemann2, Riemann2Kinematic>;
 
 //! A compiled interaction of the shock-tube runs under its run-time name (named.hpp): a name
 //! picks a type once; no switch in the hot loops.
