@@ -44,7 +44,7 @@ template <class I>
 void memory_order(benchmark::State& state) {
   bench::set_threads(state, 1);
   auto solver = bench::make_solver<Space, I>(static_cast<std::size_t>(state.range(0)), 1.2);
-  if (state.range(1) != 0) solver.particles().permute(shuffled_order(solver.particles().size()));
+  if (state.range(1) != 0) solver.modify_particles().permute(shuffled_order(solver.particles().size()));
   bench::timed_rates(state, solver);
 }
 

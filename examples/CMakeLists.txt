@@ -197,11 +197,13 @@ endif()
 
 # ---------------------------------------------------------------------------
 # The examples the docs show (label `cli`), their printed numbers checked by
-# check_doc_examples.cmake: readme_example (README.md), custom_eos and custom_interaction
+# check_doc_examples.cmake: readme_example (README.md), custom_eos, custom_interaction and
+# custom_effect
 # (docs/architecture.md).
 # ---------------------------------------------------------------------------
-if(HVSPH_BUILD_TESTS AND TARGET readme_example AND TARGET custom_eos AND TARGET custom_interaction)
-  foreach(example readme_example custom_eos custom_interaction)
+if(HVSPH_BUILD_TESTS AND TARGET readme_example AND TARGET custom_eos AND TARGET custom_interaction
+   AND TARGET custom_effect)
+  foreach(example readme_example custom_eos custom_interaction custom_effect)
     string(REPLACE "_example" "" mode ${example})
     add_test(NAME ${example}_cli
       COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${example}> -DMODE=${mode}
@@ -209,7 +211,7 @@ if(HVSPH_BUILD_TESTS AND TARGET readme_example AND TARGET custom_eos AND TARGET 
         -DDOC=${PROJECT_SOURCE_DIR}/docs/architecture.md
         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_examples.cmake)
   endforeach()
-  set_tests_properties(readme_example_cli custom_eos_cli custom_interaction_cli PROPERTIES
+  set_tests_properties(readme_example_cli custom_eos_cli custom_interaction_cli custom_effect_cli PROPERTIES
     LABELS cli TIMEOUT 120 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;OMP_NUM_THREADS=1")
 endif()
 

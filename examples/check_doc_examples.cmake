@@ -1,4 +1,4 @@
-# Run with `cmake -DPROGRAM=<example> -DMODE=<readme|custom_eos|custom_interaction>
+# Run with `cmake -DPROGRAM=<example> -DMODE=<readme|custom_eos|custom_interaction|custom_effect>
 # -P check_doc_examples.cmake`:
 # runs one of the examples that the docs show and checks the numbers it prints.
 #
@@ -15,6 +15,10 @@
 # custom_interaction (examples/custom_interaction.cpp, docs/architecture.md: a user-defined
 #   pair interaction on the seed's shock tube): the L1 errors and the energy; with
 #   -DSOURCE=<the .cpp> -DDOC=<architecture.md>, also that the source holds the doc's listing.
+# custom_effect (examples/custom_effect.cpp, docs/architecture.md: a user-written effect, drag
+#   with frictional heating, on a moving slab): the mean velocity against exp(-t/τ) (the pair
+#   forces cancel in the sum; the time step's error only), the energy kept, the effect's vote
+#   named; with -DSOURCE and -DDOC, also that the source holds the doc's listing.
 cmake_minimum_required(VERSION 3.25)
 foreach(var IN ITEMS PROGRAM MODE)
   if(NOT ${var})
@@ -127,6 +131,31 @@ elseif(MODE STREQUAL "custom_interaction")
   check_range("L1 p" ${v} 0 5.5e-3)
   value_of(v "energy drift" "energy drift ${number}")
   check_range("energy drift" ${v} 0 1e-4)
+elseif(MODE STREQUAL "custom_effect")
+  # The listing of docs/architecture.md, "Adding an effect", is in the source verbatim.
+  if(SOURCE AND DOC)
+    file(READ "${SOURCE}" source_text)
+    file(READ "${DOC}" doc_text)
+    if(NOT doc_text MATCHES "```cpp\n(//! Linear drag[^`]*struct FrictionHeating[^`]*)```")
+      message(FATAL_ERROR "${DOC}: no ```cpp listing of FrictionHeating")
+    endif()
+    string(FIND "${source_text}" "${CMAKE_MATCH_1}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "${SOURCE} does not hold the listing of ${DOC} verbatim")
+    endif()
+    message(STATUS "${SOURCE} holds the listing of ${DOC} verbatim")
+  endif()
+  value_of(v "mean velocity" "mean velocity ${number} ")
+  value_of(exact "exp(-t/tau)" "exp\\(-t/tau\\) ${number}\\)")
+  # SSP-RK2 at the effect's dt = τ/10 on dv/dt = -v/τ: the centre of mass's error is the
+  # integrator's, about 1.8e-4 a step (20 steps)
+  check_range("mean velocity" ${v} 0.1350 0.1365)
+  check_range("exp(-t/tau)" ${exact} 0.135335 0.135336)
+  value_of(v "energy change" "energy change ${number}")
+  check_range("energy change" ${v} 0 1e-3)
+  if(NOT out MATCHES "last limited by friction_heating")
+    message(FATAL_ERROR "custom_effect: the last step was not limited by the effect's vote")
+  endif()
 else()
   message(FATAL_ERROR "check_doc_examples.cmake: unknown MODE '${MODE}'")
 endif()

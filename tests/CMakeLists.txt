@@ -49,6 +49,16 @@ add_test(NAME umbrella_header
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_umbrella.cmake)
 set_tests_properties(docs_citations umbrella_header PROPERTIES LABELS unit TIMEOUT 60)
+# format_check: every C++ source is as clang-format makes it with the top-level .clang-format.
+find_program(HVSPH_CLANG_FORMAT_EXE NAMES clang-format clang-format-14)
+if(HVSPH_CLANG_FORMAT_EXE)
+  add_test(NAME format_check
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DCLANG_FORMAT=${HVSPH_CLANG_FORMAT_EXE} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+  set_tests_properties(format_check PROPERTIES LABELS unit TIMEOUT 120)
+elseif(HVSPH_CLANG_TIDY)
+  message(FATAL_ERROR "the ci preset's format_check needs clang-format (.ci/install-deps)")
+endif()
 
 # ---------------------------------------------------------------------------
 # clang-tidy (HVSPH_CLANG_TIDY, on in the `ci` preset): the top-level .clang-tidy over the

@@ -68,7 +68,7 @@ using GasSolver = hvsph::Solver<Line, hvsph::CubicBSpline, hvsph::Riemann, hvsph
 void read_spoiled_checkpoint(const std::string& name,
                              const std::function<void(Particles<Line>&)>& spoil) {
   GasSolver solver(gas(), {hvsph::IdealGas(1.4)});
-  spoil(solver.particles());
+  spoil(solver.modify_particles());
   const auto file = scratch().path / (name + ".ckpt");
   hvsph::write_checkpoint(file, solver, true);
   static_cast<void>(hvsph::read_checkpoint<Line>(file));

@@ -253,10 +253,11 @@ TEST_CASE("read_checkpoint refuses bad files, naming the file and the fault") {
   expect(runtime_what_of([&] { hvsph::read_checkpoint<hvsph::Line>(missing); }), missing,
          "cannot open");
 
-  // A version-1 file: no integrator after reorder_every (offset 72) and no evaluation flag
-  // before the end marker; it reads as ssp_rk2, without an evaluation.
+  // A version-1 file: no integrator after reorder_every (offset 72) and no evaluation flag,
+  // effects energy or declared fields (1 + 8 + 4 bytes) before the end marker; it reads as
+  // ssp_rk2, without an evaluation.
   std::vector<char> version_1(good.begin(), good.begin() + 72);
-  version_1.insert(version_1.end(), good.begin() + 76, good.end() - 9);
+  version_1.insert(version_1.end(), good.begin() + 76, good.end() - 8 - 13);
   version_1.insert(version_1.end(), good.end() - 8, good.end());
   const std::uint32_t one = 1;
   std::memcpy(version_1.data() + 8, &one, sizeof one);
@@ -267,12 +268,24 @@ TEST_CASE("read_checkpoint refuses bad files, naming the file and the fault") {
   CHECK(old_file.state.rates.drho.empty());
   CHECK(first_difference(old_file.particles, hvsph::read_checkpoint<hvsph::Line>(line_file).particles) ==
         old_file.particles.size());
-  std::vector<char> version_3 = good;
-  const std::uint32_t three = 3;
-  std::memcpy(version_3.data() + 8, &three, sizeof three);
-  const fs::path f4 = dir.path / "version3.ckp";
-  write_bytes(f4, version_3);
-  expect(runtime_what_of([&] { hvsph::read_checkpoint<hvsph::Line>(f4); }), f4, "version 3");
+  // A version-2 file: no effects energy and no declared fields (8 + 4 bytes) before the end
+  // marker; it reads the same particles and state.
+  std::vector<char> version_2(good.begin(), good.end() - 8 - 12);
+  version_2.insert(version_2.end(), good.end() - 8, good.end());
+  const std::uint32_t two = 2;
+  std::memcpy(version_2.data() + 8, &two, sizeof two);
+  const fs::path f5 = dir.path / "version2.ckp";
+  write_bytes(f5, version_2);
+  const auto v2_file = hvsph::read_checkpoint<hvsph::Line>(f5);
+  CHECK(first_difference(v2_file.particles, hvsph::read_checkpoint<hvsph::Line>(line_file).particles) ==
+        v2_file.particles.size());
+  CHECK(v2_file.fields.empty());
+  std::vector<char> version_4 = good;
+  const std::uint32_t four = 4;
+  std::memcpy(version_4.data() + 8, &four, sizeof four);
+  const fs::path f4 = dir.path / "version4.ckp";
+  write_bytes(f4, version_4);
+  expect(runtime_what_of([&] { hvsph::read_checkpoint<hvsph::Line>(f4); }), f4, "version 4");
 
   // the good ones still read
   CHECK(hvsph::read_checkpoint<hvsph::Line>(line_file).particles.size() == tube.particles().size());

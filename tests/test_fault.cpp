@@ -107,7 +107,7 @@ TEST_CASE("a NaN energy stops the time-step choice at that particle") {
   Tube solver(strong_tube(40), {hvsph::IdealGas(1.4)});
   solver.step();
   const std::size_t k = 17;
-  solver.particles().e[k] = std::numeric_limits<double>::quiet_NaN();
+  solver.modify_particles().e[k] = std::numeric_limits<double>::quiet_NaN();
   const std::uint32_t id = solver.particles().id[k];
   const std::optional<hvsph::SimulationFault> fault = run_to_fault(solver, 1);
   REQUIRE(fault.has_value());
@@ -129,7 +129,7 @@ TEST_CASE("a collapsing time step stops the run below min_dt_fraction of the fir
   const double first = solver.step().dt;
   solver.step();  // an ordinary step passes
   const std::size_t k = 20;
-  solver.particles().e[k] *= 1e10;  // c grows 1e5-fold: dt falls 1e5-fold
+  solver.modify_particles().e[k] *= 1e10;  // c grows 1e5-fold: dt falls 1e5-fold
   const std::optional<hvsph::SimulationFault> fault = run_to_fault(solver, 1);
   REQUIRE(fault.has_value());
   const std::string what = fault->what();

@@ -1,9 +1,11 @@
-// Tests of the time integrators (SolverSettings::integrator): both are second order in time on
-// a smooth acoustic pulse (the error against a run of 1/16 the step falls by about 4 when the
-// step halves); the leapfrog evaluates the rates once a step (counted as neighbour builds),
-// also when the particles are read through the mutable particles(), and afresh after a change
-// through it (state_fingerprint); its saved evaluation moves with
-// the particles when they are re-sorted; a bad integrator is refused, naming it.
+// Tests of the time integrators (integrator/: SspRk2, Leapfrog, SspRk3, chosen by
+// SolverSettings::integrator or given as a type): SSP-RK2 and the leapfrog are second order in
+// time on a smooth acoustic pulse (the error against a run of 1/16 the step falls by about 4
+// when the step halves), SSP-RK3 third order (by about 8); the leapfrog evaluates the rates once
+// a step (counted as neighbour builds), and afresh after a change through modify_particles()
+// (which resets it); its saved evaluation moves with the particles when they are re-sorted; an
+// integrator given as a type gives the bits of the same one chosen by name; a bad integrator is
+// refused, naming it.
 #include <doctest/doctest.h>
 
 #include "support.hpp"
@@ -17,8 +19,10 @@
 #include <hvsph/solver.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -76,6 +80,18 @@ double largest_difference(const std::vector<double>& a, const std::vector<double
   return worst;
 }
 
+//! Errors of runs at Courant numbers 0.4, 0.2, 0.1 against one at 0.025.
+template <class I>
+std::array<double, 3> step_errors(Integrator integrator) {
+  const double t_end = 0.2, courant = 0.4;
+  const std::vector<double> reference = velocities_at<I>(t_end, courant / 16, integrator);
+  // the pulse moved: the errors are of its motion, not of a state at rest
+  CHECK(largest_difference(reference, velocities_at<I>(0.0, courant, integrator)) > 1e-3);
+  return {largest_difference(velocities_at<I>(t_end, courant, integrator), reference),
+          largest_difference(velocities_at<I>(t_end, courant / 2, integrator), reference),
+          largest_difference(velocities_at<I>(t_end, courant / 4, integrator), reference)};
+}
+
 template <class I>
 void check_second_order(Integrator integrator) {
   CAPTURE(std::string(hvsph::to_string(integrator)));
@@ -119,15 +135,16 @@ TEST_CASE("the leapfrog evaluates the rates once a step, SSP-RK2 twice") {
     } else {
       CHECK(per_40 == 41);  // the first step evaluates its start as well
     }
-    // reading through the mutable particles() changes nothing
+    // reading the particles changes nothing
     double sum = 0.0;
     for (const V& v : solver.particles().v) sum += v[0];
     CHECK(sum > 0.0);
     const std::size_t read = solver.search().builds;
     solver.step();
     CHECK(solver.search().builds - read == (integrator == Integrator::ssp_rk2 ? 2u : 1u));
-    // a change through it (here of one bit of one velocity) discards the saved evaluation
-    solver.particles().v[50][0] = std::nextafter(solver.particles().v[50][0], 1.0);
+    // a change through modify_particles() (here of one bit of one velocity) resets the
+    // integrator: the saved evaluation is discarded
+    solver.modify_particles().v[50][0] = std::nextafter(solver.particles().v[50][0], 1.0);
     const std::size_t before = solver.search().builds;
     solver.step();
     CHECK(solver.search().builds - before == 2);
@@ -159,9 +176,69 @@ TEST_CASE("the leapfrog's saved evaluation moves with the particles when they ar
   CHECK(*std::max_element(never.begin(), never.end()) > 1e-3);  // the pulse is there
 }
 
+TEST_CASE("SSP-RK3 is third order in time on the smooth acoustic pulse") {
+  const auto [e1, e2, e4] = step_errors<hvsph::Riemann>(Integrator::ssp_rk3);
+  CAPTURE(e1);
+  CAPTURE(e2);
+  CAPTURE(e4);
+  // third order: ratios of 8 less the reference's own error (of 1/16 the step)
+  CHECK(e1 / e2 > 6.0);
+  CHECK(e2 / e4 > 6.0);
+  CHECK(e1 / e2 < 10.0);
+}
+
+TEST_CASE("SSP-RK3 evaluates the rates three times a step") {
+  hvsph::SolverSettings settings;
+  settings.integrator = Integrator::ssp_rk3;
+  SolverOf<hvsph::Riemann, CountingSearch> solver(pulse(100), {hvsph::IdealGas(1.4)}, {}, settings);
+  const std::size_t at_start = solver.search().builds;
+  for (int k = 0; k < 5; ++k) solver.step();
+  CHECK(solver.search().builds - at_start == 15);
+}
+
+TEST_CASE("an integrator given as a type gives the bits of the same one chosen by name") {
+  hvsph::SolverSettings settings;
+  settings.integrator = Integrator::leapfrog;
+  SolverOf<hvsph::Riemann> named(pulse(100), {hvsph::IdealGas(1.4)}, {}, settings);
+  settings.integrator = Integrator::ssp_rk2;  // ignored by a solver given its integrator
+  hvsph::Solver<Line, hvsph::CubicBSpline, hvsph::Riemann, hvsph::IdealGas, hvsph::Leapfrog> typed(
+      pulse(100), {hvsph::IdealGas(1.4)}, {}, settings);
+  for (int k = 0; k < 20; ++k) {
+    named.step();
+    typed.step();
+  }
+  CHECK(typed.integrator().name() == std::string("leapfrog"));
+  bool same = true;
+  for (std::size_t i = 0; i < 100; ++i) {
+    same = same && named.particles().v[i][0] == typed.particles().v[i][0] &&
+           named.particles().x[i][0] == typed.particles().x[i][0];
+  }
+  CHECK(same);
+}
+
+#ifndef NDEBUG
+TEST_CASE("debug builds: a change that went past the leapfrog without reset() is refused") {
+  hvsph::SolverSettings settings;
+  settings.integrator = Integrator::leapfrog;
+  SolverOf<hvsph::Riemann> solver(pulse(100), {hvsph::IdealGas(1.4)}, {}, settings);
+  hvsph::Particles<Line>& p = solver.modify_particles();  // held on to past the next step
+  solver.step();
+  p.e[10] *= 1.01;
+  std::string what = "<no exception>";
+  try {
+    solver.step();
+  } catch (const std::logic_error& e) {
+    what = e.what();
+  }
+  CHECK(contains(what, "reset()"));
+  CHECK(contains(what, "modify_particles"));
+}
+#endif
+
 TEST_CASE("an unknown integrator is refused, naming it") {
   CHECK(hvsph::integrator_named("leapfrog") == Integrator::leapfrog);
   CHECK(hvsph::integrator_named("ssp_rk2") == Integrator::ssp_rk2);
+  CHECK(hvsph::integrator_named("ssp_rk3") == Integrator::ssp_rk3);
   const std::string what = what_of([] { hvsph::integrator_named("rk4", "--integrator"); });
   CHECK(contains(what, "--integrator"));
   CHECK(contains(what, "rk4"));

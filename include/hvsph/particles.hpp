@@ -88,30 +88,28 @@ struct Particles {
     id.push_back(static_cast<std::uint32_t>(id.size()));
   }
 
+  //! The one list of the particle fields: f(name, field) for each, in this order. Everything that
+  //! handles every field (re-sorting, shrinking, input checks, checkpoints, VTK, memory) iterates
+  //! it, so that a field added here reaches all of them.
+  template <class F>
+  void for_each_field(F&& f) {
+    f("x", x), f("v", v), f("m", m), f("rho", rho), f("e", e), f("h", h);
+    f("material", material), f("held", held), f("id", id);
+  }
+  template <class F>
+  void for_each_field(F&& f) const {
+    f("x", x), f("v", v), f("m", m), f("rho", rho), f("e", e), f("h", h);
+    f("material", material), f("held", held), f("id", id);
+  }
+
   //! Gives back every field's room beyond its size (what growing by add() leaves).
   void shrink_to_fit() {
-    x.shrink_to_fit();
-    v.shrink_to_fit();
-    m.shrink_to_fit();
-    rho.shrink_to_fit();
-    e.shrink_to_fit();
-    h.shrink_to_fit();
-    material.shrink_to_fit();
-    held.shrink_to_fit();
-    id.shrink_to_fit();
+    for_each_field([](const char*, auto& field) { field.shrink_to_fit(); });
   }
 
   //! Reorders every field so that new index k holds old particle order[k].
   void permute(std::span<const std::uint32_t> order) {
-    permute_field(x, order);
-    permute_field(v, order);
-    permute_field(m, order);
-    permute_field(rho, order);
-    permute_field(e, order);
-    permute_field(h, order);
-    permute_field(material, order);
-    permute_field(held, order);
-    permute_field(id, order);
+    for_each_field([&](const char*, auto& field) { permute_field(field, order); });
   }
 };
 

@@ -12,7 +12,8 @@ struct Budget {
   typename D::Vector momentum = D::Vector::Zero();
   double kinetic = 0.0;
   double internal = 0.0;
-  double total_energy() const { return kinetic + internal; }
+  double effects = 0.0;  //!< energy that the solver's effects hold (e.g. gravity's potential)
+  double total_energy() const { return kinetic + internal + effects; }
 };
 
 //! Σ m, Σ m v, Σ ½ m v², Σ m e over all particles (in RZ: of the rings, so momentum is axial).

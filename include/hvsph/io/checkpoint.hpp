@@ -29,6 +29,14 @@ struct Checkpoint {
   Particles<D> particles;
   SolverSettings settings;
   SolverState<D> state;
+  //! The fields beyond Particles<D> that the saved solver's policies declared (fields.hpp), as
+  //! raw bytes by name; restore_solver hands them to the solver that declares them.
+  struct SavedField {
+    std::string name;
+    std::uint32_t element_bytes = 0;
+    std::vector<char> bytes;  //!< n · element_bytes
+  };
+  std::vector<SavedField> fields;
 };
 
 //! The checkpoint format (native doubles, little-endian machines only; the header's byte-order
@@ -39,9 +47,13 @@ struct Checkpoint {
 //! acceleration_dt f64, first_dt f64, initial budget mass, momentum[dims], kinetic, internal
 //! f64); the particle fields x[n·dims], v[n·dims], m, rho, e, h (f64), material (u16), held
 //! (u8), id (u32), next_order (u32); a u8 that is 1 when a leapfrog's last evaluation follows:
-//! drho[n], dv[n·dims], de[n], signal[n], pressure[n], sound_speed[n] (f64); and "HVSPHEND".
-//! Version 1 (read too) had neither the integrator (ssp_rk2) nor the evaluation.
-inline constexpr std::uint32_t checkpoint_version = 2;
+//! drho[n], dv[n·dims], de[n], signal[n], pressure[n], sound_speed[n] (f64); version 3: the
+//! initial budget's effects energy (f64) and the fields the solver's policies declare (u32
+//! count; each a u32 name length, the name, u32 bytes a value, n values); and "HVSPHEND".
+//! The particle fields are written in the order of the one field list (Particles::
+//! for_each_field). Versions 1 (no integrator, ssp_rk2; no evaluation) and 2 (no effects energy
+//! and declared fields) are read too.
+inline constexpr std::uint32_t checkpoint_version = 3;
 
 namespace detail {
 
@@ -72,6 +84,12 @@ class CheckpointWriter {
     for (const Vector& v : values) {
       for (int d = 0; d < Vector::RowsAtCompileTime; ++d) put(static_cast<double>(v[d]));
     }
+  }
+  //! A particle field: vectors component by component, scalars as they are.
+  template <class T>
+  void put_field(const std::vector<T>& values) {
+    if constexpr (requires { T::RowsAtCompileTime; }) put_vectors(values);
+    else put_all(values);
   }
   const std::vector<char>& bytes() const { return buffer_; }
 
@@ -113,6 +131,12 @@ class CheckpointReader {
     for (Vector& v : values) {
       for (int d = 0; d < dims; ++d) v[d] = get<double>(what);
     }
+  }
+  //! A particle field of n values, as CheckpointWriter::put_field wrote it.
+  template <class T>
+  void get_field(std::vector<T>& values, std::size_t n, const char* what) {
+    if constexpr (requires { T::RowsAtCompileTime; }) get_vectors(values, n, what);
+    else get_all(values, n, what);
   }
   std::size_t remaining() const { return bytes_.size() - at_; }
   [[noreturn]] void fail(const std::string& what) const {
@@ -174,15 +198,7 @@ void write_checkpoint(const std::filesystem::path& file, const SolverT& solver,
   for (int d = 0; d < D::dims; ++d) w.put(static_cast<double>(state.initial_budget.momentum[d]));
   w.put(state.initial_budget.kinetic);
   w.put(state.initial_budget.internal);
-  w.put_vectors(p.x);
-  w.put_vectors(p.v);
-  w.put_all(p.m);
-  w.put_all(p.rho);
-  w.put_all(p.e);
-  w.put_all(p.h);
-  w.put_all(p.material);
-  w.put_all(p.held);
-  w.put_all(p.id);
+  p.for_each_field([&w](const char*, const auto& field) { w.put_field(field); });
   w.put_all(state.next_order);
   const bool saved_rates = state.has_rates();
   w.put(static_cast<std::uint8_t>(saved_rates ? 1 : 0));
@@ -193,6 +209,20 @@ void write_checkpoint(const std::filesystem::path& file, const SolverT& solver,
     w.put_all(state.signal);
     w.put_all(state.pressure);
     w.put_all(state.sound_speed);
+  }
+  w.put(state.initial_budget.effects);
+  const auto& store = solver.particles();
+  if constexpr (requires { store.fields; }) {
+    w.put(static_cast<std::uint32_t>(store.fields.count));
+    store.fields.for_each_field([&w](const char* name, const auto& field) {
+      const std::string text = name;
+      w.put(static_cast<std::uint32_t>(text.size()));
+      w.put_bytes(text.data(), text.size());
+      w.put(static_cast<std::uint32_t>(sizeof(field[0])));
+      w.put_all(field);
+    });
+  } else {
+    w.put(std::uint32_t{0});
   }
   w.put_bytes(detail::checkpoint_trailer, sizeof detail::checkpoint_trailer);
 
@@ -230,8 +260,8 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& file) {
     r.fail("bad magic (not an hvsph checkpoint)");
   }
   const auto version = r.get<std::uint32_t>("the version");
-  if (version != 1 && version != checkpoint_version) {
-    r.fail("version " + std::to_string(version) + ", this build reads versions 1 and " +
+  if (version < 1 || version > checkpoint_version) {
+    r.fail("version " + std::to_string(version) + ", this build reads versions 1 to " +
            std::to_string(checkpoint_version));
   }
   if (r.get<std::uint32_t>("the byte-order tag") != detail::checkpoint_byte_order) {
@@ -268,7 +298,7 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& file) {
   c.settings.reorder_every = static_cast<int>(reorder_every);
   if (version >= 2) {
     const auto integrator = r.get<std::uint32_t>("settings.integrator");
-    if (integrator > static_cast<std::uint32_t>(Integrator::leapfrog)) {
+    if (integrator > static_cast<std::uint32_t>(Integrator::ssp_rk3)) {
       r.fail("corrupt: settings.integrator = " + std::to_string(integrator));
     }
     c.settings.integrator = static_cast<Integrator>(integrator);
@@ -277,7 +307,7 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& file) {
   c.state.steps = static_cast<std::size_t>(r.get<std::uint64_t>("steps"));
   c.state.last_step.dt = r.get<double>("last_step.dt");
   const auto limit = r.get<std::uint32_t>("last_step.limit");
-  if (limit > static_cast<std::uint32_t>(TimeStepLimit::end_time)) {
+  if (limit > static_cast<std::uint32_t>(TimeStepLimit::effect)) {
     r.fail("corrupt: last_step.limit = " + std::to_string(limit));
   }
   c.state.last_step.limit = static_cast<TimeStepLimit>(limit);
@@ -292,15 +322,9 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& file) {
   c.state.initial_budget.kinetic = r.get<double>("initial_budget.kinetic");
   c.state.initial_budget.internal = r.get<double>("initial_budget.internal");
   Particles<D>& p = c.particles;
-  r.get_vectors(p.x, n, "particles.x");
-  r.get_vectors(p.v, n, "particles.v");
-  r.get_all(p.m, n, "particles.m");
-  r.get_all(p.rho, n, "particles.rho");
-  r.get_all(p.e, n, "particles.e");
-  r.get_all(p.h, n, "particles.h");
-  r.get_all(p.material, n, "particles.material");
-  r.get_all(p.held, n, "particles.held");
-  r.get_all(p.id, n, "particles.id");
+  p.for_each_field([&](const char* name, auto& field) {
+    r.get_field(field, n, (std::string("particles.") + name).c_str());
+  });
   r.get_all(c.state.next_order, n, "next_order");
   if (version >= 2) {
     const auto saved_rates = r.get<std::uint8_t>("the evaluation flag");
@@ -312,6 +336,25 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& file) {
       r.get_all(c.state.signal, n, "signal");
       r.get_all(c.state.pressure, n, "pressure");
       r.get_all(c.state.sound_speed, n, "sound_speed");
+    }
+  }
+  if (version >= 3) {
+    c.state.initial_budget.effects = r.get<double>("initial_budget.effects");
+    const auto field_count = r.get<std::uint32_t>("the declared field count");
+    for (std::uint32_t k = 0; k < field_count; ++k) {
+      typename Checkpoint<D>::SavedField f;
+      const auto length = r.get<std::uint32_t>("a declared field's name length");
+      if (length == 0 || length > 256) r.fail("corrupt: declared field name length " + std::to_string(length));
+      f.name.resize(length);
+      r.get_bytes(f.name.data(), length, "a declared field's name");
+      f.element_bytes = r.get<std::uint32_t>("a declared field's value size");
+      if (f.element_bytes == 0 || f.element_bytes > 1024 || r.remaining() / f.element_bytes < n) {
+        r.fail("truncated or corrupt: declared field '" + f.name + "' of " +
+               std::to_string(f.element_bytes) + " bytes a value");
+      }
+      f.bytes.resize(n * f.element_bytes);
+      r.get_bytes(f.bytes.data(), f.bytes.size(), ("declared field " + f.name).c_str());
+      c.fields.push_back(std::move(f));
     }
   }
   std::array<char, 8> trailer{};
@@ -360,12 +403,41 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& file) {
 
 //! A solver of type SolverT that continues the run saved in `checkpoint` (bit for bit, with
 //! the materials and interaction of the saved run). Throws as the restoring Solver constructor.
-template <class SolverT>
+//! The fields SolverT declares are taken from the checkpoint by name; throws
+//! std::runtime_error naming a field that one declares and the other lacks, or of another size.
+template <class SolverT, class... Extras>
 SolverT restore_solver(Checkpoint<typename SolverT::Dim> checkpoint,
                        std::vector<typename SolverT::Eos> materials,
-                       typename SolverT::Interaction interaction = {}) {
-  return SolverT(std::move(checkpoint.particles), std::move(materials), interaction,
-                 checkpoint.settings, std::move(checkpoint.state));
+                       typename SolverT::Interaction interaction = {}, Extras&&... effects_and_boundaries) {
+  using Store = typename SolverT::ParticleStore;
+  std::vector<bool> used(checkpoint.fields.size(), false);
+  Store particles(std::move(checkpoint.particles));
+  if constexpr (requires { particles.fields; }) {
+    particles.fields.for_each_field([&](const char* name, auto& field) {
+      std::size_t k = 0;
+      while (k < checkpoint.fields.size() && checkpoint.fields[k].name != name) ++k;
+      if (k == checkpoint.fields.size()) {
+        throw std::runtime_error(std::string("restore_solver: the checkpoint has no field '") + name +
+                                 "', which this solver's policies declare");
+      }
+      const auto& saved = checkpoint.fields[k];
+      if (saved.element_bytes != sizeof(field[0]) || saved.bytes.size() != field.size() * sizeof(field[0])) {
+        throw std::runtime_error(std::string("restore_solver: field '") + name + "' has " +
+                                 std::to_string(saved.element_bytes) + " bytes a value in the checkpoint, " +
+                                 std::to_string(sizeof(field[0])) + " in this solver");
+      }
+      std::memcpy(field.data(), saved.bytes.data(), saved.bytes.size());
+      used[k] = true;
+    });
+  }
+  for (std::size_t k = 0; k < used.size(); ++k) {
+    if (!used[k]) {
+      throw std::runtime_error("restore_solver: the checkpoint has a field '" + checkpoint.fields[k].name +
+                               "' that this solver's policies do not declare");
+    }
+  }
+  return SolverT(std::move(particles), std::move(materials), interaction, checkpoint.settings,
+                 std::move(checkpoint.state), std::forward<Extras>(effects_and_boundaries)...);
 }
 
 }  // namespace hvsph

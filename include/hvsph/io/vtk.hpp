@@ -15,6 +15,7 @@
 #include "hvsph/concepts.hpp"
 #include "hvsph/detail/checks.hpp"
 #include "hvsph/io/output_file.hpp"
+#include "hvsph/fields.hpp"
 #include "hvsph/particles.hpp"
 
 namespace hvsph {
@@ -76,15 +77,11 @@ inline std::string relative_path(const std::filesystem::path& file,
 
 }  // namespace detail
 
-//! Writes the particles and their pressures as an ascii VTK XML UnstructuredGrid (.vtu) for
-//! ParaView: one VTK_VERTEX cell per particle, points padded to 3D ((z, r, 0) in RZ) and the
-//! point data velocity (padded), density, pressure, internal_energy, material (Int32), id
-//! (UInt32), mass and smoothing_length, every double in max_digits10 digits (exact round
-//! trip). Throws std::invalid_argument if pressure or a particle field does not have one value
-//! per particle, std::runtime_error naming the file if it cannot be written.
-template <Dimension D>
-void write_vtu(const std::filesystem::path& file, const Particles<D>& particles,
-               std::span<const double> pressure) {
+namespace detail {
+//! write_vtu's body; `more(out)` writes further point-data arrays.
+template <Dimension D, class More>
+void write_vtu_with(const std::filesystem::path& file, const Particles<D>& particles,
+                    std::span<const double> pressure, More&& more) {
   const std::size_t n = particles.size();
   const std::string rule = "== particles.size() = " + std::to_string(n);
   const std::pair<const char*, std::size_t> sizes[] = {
@@ -129,9 +126,44 @@ void write_vtu(const std::filesystem::path& file, const Particles<D>& particles,
                           [&](std::size_t i) { out << particles.id[i]; });
   write_doubles("mass", particles.m);
   write_doubles("smoothing_length", particles.h);
+  more(out);
   out << "      </PointData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
   detail::close_output(out, file, "write_vtu");
 }
+}  // namespace detail
+
+//! Writes the particles and their pressures as an ascii VTK XML UnstructuredGrid (.vtu) for
+//! ParaView: one VTK_VERTEX cell per particle, points padded to 3D ((z, r, 0) in RZ) and the
+//! point data velocity (padded), density, pressure, internal_energy, material (Int32), id
+//! (UInt32), mass and smoothing_length, every double in max_digits10 digits (exact round
+//! trip). Throws std::invalid_argument if pressure or a particle field does not have one value
+//! per particle, std::runtime_error naming the file if it cannot be written.
+template <Dimension D>
+void write_vtu(const std::filesystem::path& file, const Particles<D>& particles,
+               std::span<const double> pressure) {
+  detail::write_vtu_with(file, particles, pressure, [](std::ostream&) {});
+}
+
+//! write_vtu of particles with the fields their solver's policies declare (fields.hpp): each
+//! declared field of arithmetic values is one more Float64 point-data array under its name.
+template <Dimension D, class Extra>
+void write_vtu(const std::filesystem::path& file, const ParticlesWith<D, Extra>& particles,
+               std::span<const double> pressure) {
+  const std::size_t n = particles.size();
+  particles.fields.for_each_field([&](const char* name, const auto& field) {
+    detail::require(field.size() == n, "write_vtu", std::string("particles.fields.") + name + ".size()",
+                    "== particles.size() = " + std::to_string(n), field.size());
+  });
+  detail::write_vtu_with(file, particles, pressure, [&](std::ostream& out) {
+    particles.fields.for_each_field([&](const char* name, const auto& field) {
+      if constexpr (std::is_arithmetic_v<std::decay_t<decltype(field[0])>>) {
+        detail::write_vtk_array(out, "Float64", name, 1, n,
+                                [&](std::size_t i) { out << static_cast<double>(field[i]); });
+      }
+    });
+  });
+}
+
 
 //! A ParaView time series (.pvd collection) of .vtu files. The collection file is rewritten
 //! whole, through a temporary file renamed over it, at construction and by every add(), so

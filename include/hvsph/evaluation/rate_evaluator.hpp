@@ -1,0 +1,443 @@
+#pragma once
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "hvsph/boundary/boundary.hpp"
+#include "hvsph/concepts.hpp"
+#include "hvsph/detail/capacity.hpp"
+#include "hvsph/detail/openmp.hpp"
+#include "hvsph/detail/symmetric_matrix.hpp"
+#include "hvsph/effects/effect.hpp"
+#include "hvsph/evaluation/ghosts.hpp"
+#include "hvsph/evaluation/gradients.hpp"
+#include "hvsph/evaluation/pair_pass.hpp"
+#include "hvsph/evaluation/rates.hpp"
+#include "hvsph/interaction/pair.hpp"
+#include "hvsph/particles.hpp"
+
+namespace hvsph {
+
+namespace detail {
+template <class D>
+struct NoGeometricSum {};
+template <class D>
+struct GeometricSumOf {
+  using type = NoGeometricSum<D>;
+};
+template <class D>
+  requires D::has_geometric_sources
+struct GeometricSumOf<D> {
+  using type = typename D::HoopSum;
+};
+}  // namespace detail
+
+//! What a geometry with source terms accumulates over a particle's pairs (nothing otherwise).
+template <class D>
+using GeometricSum = typename detail::GeometricSumOf<D>::type;
+
+//! The spatial operator f(y) of the semi-discrete SPH equations, usable on its own: for given
+//! particles and materials, h by the smoothing rule, the boundaries' ghosts, the neighbour
+//! build, the EOS, the gradients (interactions that reconstruct), the pair pass, the effects'
+//! rates and the boundaries' constraints. The particles are a Particles<D> or a store with the
+//! fields the policies declare (ParticlesWith), which the effects and boundaries receive whole. The rates, signal velocities, pressures and sound
+//! speeds of the last evaluation stay readable until the next one.
+template <Dimension D, Kernel<D> K, class I, EquationOfState E, NeighbourSearch<D> S, class Bounds,
+          class Effs>
+  requires PairInteraction<I, D>
+class RateEvaluator {
+ public:
+  using Vector = typename D::Vector;
+  using Matrix = Eigen::Matrix<double, D::dims, D::dims>;
+  using SymmetricMatrix = detail::PackedSymmetric<D::dims>;
+  using State = typename I::template State<D>;
+  using Dim = D;
+  using Interaction = I;
+
+  //! Whether any boundary keeps ghost images (the RZ axis, a reflecting wall).
+  static constexpr bool has_ghosts = Bounds::mirror_count > 0;
+  //! Whether the rates come from one evaluation per pair for both particles (Cartesian
+  //! geometry, no ghosts); otherwise each particle gathers, since ghosts and hoop sums belong to
+  //! one side of a pair.
+  static constexpr bool symmetric_pass = !has_ghosts && !D::has_geometric_sources;
+  //! Whether the search lists each pair once (CellList::build_pairs_once), for the symmetric
+  //! pass (and the symmetric gradient pass of second-order interactions).
+  static constexpr bool pairs_once =
+      symmetric_pass && requires(S& s, const std::vector<Vector>& x, const std::vector<double>& h) {
+        s.build_pairs_once(x, h, 1.0);
+      };
+
+  RateEvaluator(I interaction, double eta, Bounds boundaries, Effs effects)
+      : interaction_(interaction),
+        eta_(eta),
+        boundaries_(std::move(boundaries)),
+        effects_(std::move(effects)) {}
+
+  const I& interaction() const { return interaction_; }
+  const Bounds& boundaries() const { return boundaries_; }
+  const Effs& effects() const { return effects_; }
+  const S& search() const { return search_; }
+
+  //! h = η V^(1/d), V = D::volume(m, ρ, x) (Price 2012, J Comput Phys 231, eq. 10) of every
+  //! particle, and the neighbour search over them and their ghosts.
+  template <class P>
+  void build_neighbours(P& p) {
+    update_smoothing_lengths(p);
+    build_search(p);
+  }
+
+  //! The rates of `p` (materials[p.material[i]] the EOS of particle i). With
+  //! rebuild_neighbours = false, on the neighbour lists and smoothing lengths of the last
+  //! evaluation (valid only while no particle has moved or been re-sorted since; benchmarks).
+  template <class P>
+  const Rates<D>& evaluate(P& p, const std::vector<E>& materials, bool rebuild_neighbours = true) {
+    const std::size_t n = p.size();
+    if (rebuild_neighbours) {
+      update_smoothing_lengths(p);
+      if constexpr (I::needs_gradients) {
+        // The build's sorted copies (CellList) need room for a while; the last evaluation's
+        // gradients, which the gradient pass sums anew, give it back (the peak of a step).
+        std::vector<Vector>().swap(grad_p_);
+        std::vector<SymmetricMatrix>().swap(strain_rate_);
+      }
+      build_search(p);
+    }
+    particles_ = &p;
+    update_kernel_factors();
+    pressure_.resize(n);
+    sound_speed_.resize(n);
+    inverse_density_.resize(n);
+    HVSPH_PARALLEL_FOR
+    for (std::size_t i = 0; i < n; ++i) {
+      const EosState s = materials[p.material[i]].state(p.rho[i], p.e[i]);
+      pressure_[i] = s.pressure;
+      sound_speed_[i] = s.sound_speed;
+      inverse_density_[i] = 1.0 / p.rho[i];
+    }
+    if constexpr (I::needs_gradients) compute_gradients();
+    rates_.resize(n);
+    if constexpr (symmetric_pass) {
+      accumulate_each_pair_once();
+    } else {
+      accumulate_per_particle();
+    }
+    effects_.add_rates(p, rates_);
+    boundaries_.constrain_rates(p, rates_);
+    return rates_;
+  }
+
+  //! The last evaluation: rates, signal velocity, pressure and sound speed of every particle.
+  const Rates<D>& rates() const { return rates_; }
+  const std::vector<double>& signal() const { return signal_; }
+  const std::vector<double>& pressure() const { return pressure_; }
+  const std::vector<double>& sound_speed() const { return sound_speed_; }
+
+  //! Takes back a saved evaluation (a checkpoint's; sizes checked by the caller).
+  void restore(Rates<D> rates, std::vector<double> signal, std::vector<double> pressure,
+               std::vector<double> sound_speed) {
+    rates_ = std::move(rates);
+    signal_ = std::move(signal);
+    pressure_ = std::move(pressure);
+    sound_speed_ = std::move(sound_speed);
+  }
+
+  //! Moves the last evaluation with its particles (Particles::permute's `order`).
+  void permute_evaluation(std::span<const std::uint32_t> order) {
+    permute_field(rates_.drho, order);
+    permute_field(rates_.dv, order);
+    permute_field(rates_.de, order);
+    permute_field(signal_, order);
+    permute_field(pressure_, order);
+    permute_field(sound_speed_, order);
+  }
+
+  //! The cell order of the last build's real particles (ghosts left out).
+  std::vector<std::uint32_t> cell_order_of_particles(std::size_t n) const {
+    std::vector<std::uint32_t> order;
+    order.reserve(n);
+    for (const std::uint32_t k : search_.cell_order()) {
+      if (k < n) order.push_back(k);
+    }
+    return order;
+  }
+
+  //! The gradients of the last evaluation (interactions with a gradient pass only).
+  const std::vector<Vector>& pressure_gradients() const { return grad_p_; }
+  const std::vector<SymmetricMatrix>& strain_rates() const { return strain_rate_; }
+
+  //! Directed neighbour pairs (i, j) of the last build.
+  std::size_t pair_count() const {
+    if constexpr (pairs_once) return 2 * search_.pair_count();
+    else return search_.pair_count();
+  }
+
+  //! Bytes the evaluator keeps between evaluations (vector capacities).
+  std::size_t memory_bytes() const {
+    const auto bytes = [](const auto& v) { return detail::capacity_bytes(v); };
+    std::size_t total = bytes(rates_.drho) + bytes(rates_.dv) + bytes(rates_.de);
+    total += bytes(pressure_) + bytes(sound_speed_) + bytes(signal_) + bytes(grad_p_) +
+             bytes(strain_rate_) + bytes(inverse_density_) + bytes(inverse_h_) +
+             bytes(gradient_scale_) + bytes(kernel_mass_) + bytes(pair_weight_);
+    if constexpr (has_ghosts) total += ghosts_.memory_bytes();
+    if constexpr (requires { search_.memory_bytes(); }) total += search_.memory_bytes();
+    return total;
+  }
+
+  //! η V^(1/d) (sqrt and cbrt rather than pow: a few times cheaper).
+  double smoothing_length(double volume) const {
+    if constexpr (D::dims == 1) return eta_ * volume;
+    else if constexpr (D::dims == 2) return eta_ * std::sqrt(volume);
+    else return eta_ * std::cbrt(volume);
+  }
+
+ private:
+  friend struct GradientPass<RateEvaluator>;
+
+  void update_smoothing_lengths(Particles<D>& p) const {
+    const std::size_t n = p.size();
+    HVSPH_PARALLEL_FOR
+    for (std::size_t i = 0; i < n; ++i) {
+      p.h[i] = smoothing_length(D::volume(p.m[i], p.rho[i], p.x[i]));
+    }
+  }
+
+  void build_search(const Particles<D>& p) {
+    if constexpr (has_ghosts) {
+      ghosts_.build(p, K::support, boundaries_);
+      search_.build(ghosts_.positions(), ghosts_.smoothing(), K::support);
+    } else if constexpr (pairs_once) {
+      search_.build_pairs_once(p.x, p.h, K::support);
+    } else {
+      search_.build(p.x, p.h, K::support);
+    }
+  }
+
+  const Particles<D>& particles() const { return *particles_; }
+
+  //! Positions and smoothing lengths that the neighbour indices refer to (with ghosts).
+  const std::vector<Vector>& search_positions() const {
+    if constexpr (has_ghosts) return ghosts_.positions();
+    else return particles().x;
+  }
+  const std::vector<double>& search_smoothing() const {
+    if constexpr (has_ghosts) return ghosts_.smoothing();
+    else return particles().h;
+  }
+
+  //! The real particle behind neighbour index j (j itself unless j is a ghost).
+  std::size_t source_of(std::size_t j) const {
+    if constexpr (has_ghosts) return ghosts_.source_of(j, particles().size());
+    else return j;
+  }
+
+  //! Velocity of neighbour index j (a ghost moves as the mirror image of its source).
+  Vector neighbour_velocity(std::size_t j) const {
+    const std::size_t n = particles().size();
+    if constexpr (has_ghosts) {
+      if (j >= n) {
+        Vector v;
+        ghosts_.with_mirror_of_ghost(j - n, boundaries_, [&](const auto& b) {
+          v = b.reflect_vector(particles().v[source_of(j)]);
+        });
+        return v;
+      }
+    }
+    return particles().v[j];
+  }
+
+  //! The pair state of neighbour index i; a ghost is its source particle mirrored.
+  State load(std::size_t i) const {
+    const Particles<D>& p = particles();
+    if constexpr (has_ghosts) {
+      if (i >= p.size()) {
+        State s = load(source_of(i));
+        ghosts_.with_mirror_of_ghost(i - p.size(), boundaries_, [&](const auto& b) { s = mirrored(b, s); });
+        return s;
+      }
+    }
+    State s;
+    s.x = p.x[i];
+    s.v = p.v[i];
+    if constexpr (D::has_geometric_sources) s.mass = kernel_mass_[i];
+    else s.mass = D::kernel_mass(p.m[i], p.x[i]);
+    s.rho = p.rho[i];
+    s.inverse_rho = inverse_density_[i];
+    s.e = p.e[i];
+    s.p = pressure_[i];
+    s.c = sound_speed_[i];
+    if constexpr (I::needs_gradients) {
+      s.grad_p = grad_p_[i];
+      s.strain_rate = detail::unpack<D::dims>(strain_rate_[i]);
+    }
+    return s;
+  }
+
+  //! A pair state reflected in mirror b: position, velocity and gradients (M the reflection,
+  //! diagonal: ∇p → M∇p, the strain rate → M ε̇ M).
+  template <class B>
+  static State mirrored(const B& b, State s) {
+    s.x = b.reflect_point(s.x);
+    s.v = b.reflect_vector(s.v);
+    if constexpr (I::needs_gradients) {
+      s.grad_p = b.reflect_vector(s.grad_p);
+      const Matrix reflect = b.reflect_vector(Vector::Ones()).asDiagonal();
+      s.strain_rate = reflect * s.strain_rate * reflect;
+    }
+    return s;
+  }
+
+  //! 1/h and the kernel's gradient_scale(h) of every neighbour index: the pair loops then take
+  //! no division but 1/r.
+  void update_kernel_factors() {
+    const std::vector<double>& h = search_smoothing();
+    inverse_h_.resize(h.size());
+    gradient_scale_.resize(h.size());
+    HVSPH_PARALLEL_FOR
+    for (std::size_t k = 0; k < h.size(); ++k) {
+      inverse_h_[k] = 1.0 / h[k];
+      gradient_scale_[k] = K::template gradient_scale<D::dims>(h[k]);
+    }
+    if constexpr (D::has_geometric_sources) {  // RZ: planar masses and pair weights, per ring
+      const Particles<D>& p = particles();
+      const std::size_t n = p.size();
+      kernel_mass_.resize(n);
+      pair_weight_.resize(h.size());
+      HVSPH_PARALLEL_FOR
+      for (std::size_t k = 0; k < h.size(); ++k) {
+        pair_weight_[k] = D::pair_weight(search_positions()[k], h[k]);
+        if (k < n) kernel_mass_[k] = D::kernel_mass(p.m[k], p.x[k]);
+      }
+    }
+  }
+
+  //! Pair geometry of (i, j); false for coincident particles, which exert no force.
+  bool geometry(std::size_t i, std::size_t j, PairGeometry<D>& g) const {
+    const Vector dx = search_positions()[j] - particles().x[i];
+    const double r2 = dx.squaredNorm();
+    if (!(r2 > 0.0)) return false;
+    g.r = std::sqrt(r2);
+    const double inverse_r = 1.0 / g.r;
+    g.e_ij = dx * inverse_r;
+    g.h_ij = 0.5 * (particles().h[i] + search_smoothing()[j]);
+    // Mean of the two kernels' slopes (Hernquist & Katz 1989, ApJS 70, eq. 2.10): symmetric in
+    // (i, j), so momentum and energy are conserved pair by pair.
+    g.dwdr = 0.5 * (gradient_scale_[i] * K::shape_slope(g.r * inverse_h_[i]) +
+                    gradient_scale_[j] * K::shape_slope(g.r * inverse_h_[j]));
+    return true;
+  }
+
+  std::span<const std::uint32_t> owned_neighbours_of(std::size_t i, NeighbourBuffer& buffer) const {
+    return hvsph::owned_neighbours_of<pairs_once>(search_, i, buffer);
+  }
+  template <class F>
+  void for_each_owner_in_blocks(F&& add_pairs_of) const {
+    hvsph::for_each_owner_in_blocks<pairs_once>(search_, particles().size(), add_pairs_of);
+  }
+
+  //! The pair pass of symmetric_pass: each pair evaluated once, by rates_of_pair(), its two
+  //! rates added to both particles: momentum is exchanged pair by pair, so it is conserved to
+  //! round-off, and the pass does half the pair arithmetic of a gather.
+  void accumulate_each_pair_once() {
+    signal_.assign(sound_speed_.begin(), sound_speed_.end());
+    for_each_owner_in_blocks([this](std::size_t i, NeighbourBuffer& buffer) {
+      accumulate_pairs_of(i, buffer);
+    });
+  }
+
+  //! Adds the pairs i owns (owned_neighbours_of) to the rates and signal velocities of i and j.
+  void accumulate_pairs_of(std::size_t i, NeighbourBuffer& buffer) {
+    const State a = load(i);
+    PairRate<D> sum;
+    double v_sig = 0.0;
+    PairGeometry<D> g;
+    for (const std::uint32_t j : owned_neighbours_of(i, buffer)) {
+      if (!geometry(i, j, g)) continue;
+      const State b = load(j);
+      const PairRates<D> r = rates_of_pair(interaction_, a, b, g);
+      sum.drho += r.i.drho;
+      sum.dv += r.i.dv;
+      sum.de += r.i.de;
+      rates_.drho[j] += r.j.drho;
+      rates_.dv[j] += r.j.dv;
+      rates_.de[j] += r.j.de;
+      const double pair_signal = interaction_.signal_velocity(a, b, g);  // symmetric in the pair
+      v_sig = std::max(v_sig, pair_signal);
+      signal_[j] = std::max(signal_[j], pair_signal);
+    }
+    rates_.drho[i] += sum.drho;
+    rates_.dv[i] += sum.dv;
+    rates_.de[i] += sum.de;
+    signal_[i] = std::max(signal_[i], v_sig);
+  }
+
+  //! The pair pass with ghosts or hoop sums: each particle sums over all its neighbours.
+  void accumulate_per_particle() {
+    const Particles<D>& p = particles();
+    const std::size_t n = p.size();
+    signal_.assign(n, 0.0);
+    HVSPH_PRAGMA(omp parallel)
+    {  // one decoding buffer per thread
+      NeighbourBuffer buffer;
+      HVSPH_PRAGMA(omp for schedule(dynamic, 256))
+      for (std::size_t i = 0; i < n; ++i) {
+        const State a = load(i);
+        PairRate<D> sum;
+        double v_sig = a.c;
+        PairGeometry<D> g;
+        [[maybe_unused]] GeometricSum<D> hoop;
+        for (const std::uint32_t j : neighbours_of(search_, i, buffer)) {
+          if (!geometry(i, j, g)) continue;
+          State b = load(j);
+          [[maybe_unused]] const double planar_mass = b.mass;
+          if constexpr (D::has_geometric_sources) {
+            // RZ: the symmetric pair mass in the sums, and its excess over the planar mass
+            b.mass = D::pair_mass(p.m[source_of(j)], pair_weight_[i], pair_weight_[j]);
+            D::add_to_hoop_sum(hoop, b.mass, planar_mass, b.rho, g.dwdr, g.e_ij);
+          }
+          const PairRate<D> r = interaction_.rate(a, b, g);
+          if constexpr (D::has_geometric_sources) {
+            // continuity is the planar divergence: j's planar mass, not the symmetric pair mass
+            sum.drho += r.drho * (planar_mass / b.mass);
+          } else {
+            sum.drho += r.drho;
+          }
+          sum.dv += r.dv;
+          sum.de += r.de;
+          v_sig = std::max(v_sig, interaction_.signal_velocity(a, b, g));
+        }
+        // Hoop terms of axisymmetric geometry (docs/physics.md §3); compiled out elsewhere.
+        if constexpr (D::has_geometric_sources) {
+          D::add_geometric_sources(a, p.h[i], hoop, sum);
+        }
+        rates_.drho[i] = sum.drho;
+        rates_.dv[i] = sum.dv;
+        rates_.de[i] = sum.de;
+        signal_[i] = v_sig;
+      }
+    }
+  }
+
+  //! Kernel-corrected gradients of p and v (evaluation/gradients.hpp).
+  void compute_gradients() { GradientPass<RateEvaluator>::run(*this); }
+
+  [[no_unique_address]] I interaction_;
+  double eta_;
+  Bounds boundaries_;
+  [[no_unique_address]] Effs effects_;
+  S search_;
+  const Particles<D>* particles_ = nullptr;  //!< those of the evaluation under way
+  Rates<D> rates_;
+  std::vector<double> pressure_, sound_speed_, signal_;
+  std::vector<double> inverse_density_;  //!< 1/ρ of each particle
+  std::vector<double> inverse_h_, gradient_scale_;  //!< per neighbour index (update_kernel_factors)
+  std::vector<double> kernel_mass_, pair_weight_;   //!< RZ only: planar mass, pair weight
+  std::vector<Vector> grad_p_;                   //!< ∇p (gradient pass)
+  std::vector<SymmetricMatrix> strain_rate_;     //!< ½(∇v + ∇vᵀ) (gradient pass)
+  [[no_unique_address]] std::conditional_t<has_ghosts, MirrorGhosts<D, Bounds>, detail::NoGeometricSum<D>> ghosts_;
+};
+
+}  // namespace hvsph
