@@ -259,7 +259,8 @@ double set_up(Plain& s, std::size_t n_asked, double eta, Rates rates) {
   const std::size_t n = p.size();
   s.n = n;
   s.eta = eta;
-  for (auto* field : {&s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.m, &s.rho, &s.p, &s.c, &s.e, &s.h}) {
+  for (auto* field :
+       {&s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.m, &s.rho, &s.p, &s.c, &s.e, &s.h}) {
     field->resize(n);
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -333,13 +334,12 @@ void baseline(benchmark::State& state, Rates rates) {
 
 void add(const std::string& name, void (*function)(benchmark::State&, Rates), Rates rates,
          bool sweep) {
-  auto* b = benchmark::RegisterBenchmark(("baseline/" + name).c_str(),
-                                         [function, rates](benchmark::State& s) {
-                                           function(s, rates);
-                                         })
-                ->ArgNames({"n", "eta", "threads"})
-                ->UseManualTime()
-                ->Unit(benchmark::kMillisecond);
+  auto* b =
+      benchmark::RegisterBenchmark(("baseline/" + name).c_str(),
+                                   [function, rates](benchmark::State& s) { function(s, rates); })
+          ->ArgNames({"n", "eta", "threads"})
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
   if (sweep) {
     b->ArgsProduct({{1000, 10000, 100000}, {100, 120, 144, 150}, {1}});
     b->Args({1000000, 120, 1});

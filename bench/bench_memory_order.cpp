@@ -44,7 +44,8 @@ template <class I>
 void memory_order(benchmark::State& state) {
   bench::set_threads(state, 1);
   auto solver = bench::make_solver<Space, I>(static_cast<std::size_t>(state.range(0)), 1.2);
-  if (state.range(1) != 0) solver.modify_particles().permute(shuffled_order(solver.particles().size()));
+  if (state.range(1) != 0)
+    solver.modify_particles().permute(shuffled_order(solver.particles().size()));
   bench::timed_rates(state, solver);
 }
 
@@ -54,9 +55,11 @@ void orders(benchmark::internal::Benchmark* b) {
 
 }  // namespace
 
-BENCHMARK(memory_order<hvsph::Standard<>>)->Name("memory_order/standard")
+BENCHMARK(memory_order<hvsph::Standard<>>)
+    ->Name("memory_order/standard")
     ->Apply(orders)
     ->ArgsProduct({{10000, 100000, 1000000}, {0, 1}});
-BENCHMARK(memory_order<hvsph::Riemann>)->Name("memory_order/riemann")
+BENCHMARK(memory_order<hvsph::Riemann>)
+    ->Name("memory_order/riemann")
     ->Apply(orders)
     ->ArgsProduct({{10000, 100000}, {0, 1}});

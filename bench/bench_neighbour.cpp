@@ -74,8 +74,10 @@ void build(benchmark::State& state) {
   const Points p = points(state);
   hvsph::CellList<Space> search;
   for (auto _ : state) {
-    if constexpr (pairs_once) search.build_pairs_once(p.x, p.h, support);
-    else search.build(p.x, p.h, support);
+    if constexpr (pairs_once)
+      search.build_pairs_once(p.x, p.h, support);
+    else
+      search.build(p.x, p.h, support);
     benchmark::DoNotOptimize(search.pair_count());
   }
   per_particle_counters(state, p.x.size());
@@ -137,8 +139,17 @@ void sweep(benchmark::internal::Benchmark* b) {
 
 // 10^6: every η for the binning (the goal: <= 60 ns/particle at 10^6), the goals' η = 1.2 and
 // 1.44 for the rest, whose set-up builds the lists (seconds at 10^6).
-BENCHMARK(binning)->Name("neighbour/binning")->Apply(sweep)->ArgsProduct({{1000000}, {100, 120, 144, 150}});
-BENCHMARK(build<false>)->Name("neighbour/build")->Apply(sweep)->ArgsProduct({{1000000}, {120, 144}});
-BENCHMARK(build<true>)->Name("neighbour/build_pairs_once")->Apply(sweep)->ArgsProduct({{1000000}, {120, 144}});
+BENCHMARK(binning)
+    ->Name("neighbour/binning")
+    ->Apply(sweep)
+    ->ArgsProduct({{1000000}, {100, 120, 144, 150}});
+BENCHMARK(build<false>)
+    ->Name("neighbour/build")
+    ->Apply(sweep)
+    ->ArgsProduct({{1000000}, {120, 144}});
+BENCHMARK(build<true>)
+    ->Name("neighbour/build_pairs_once")
+    ->Apply(sweep)
+    ->ArgsProduct({{1000000}, {120, 144}});
 BENCHMARK(iterate)->Name("neighbour/iterate")->Apply(sweep)->ArgsProduct({{1000000}, {120, 144}});
 BENCHMARK(gather)->Name("neighbour/gather")->Apply(sweep)->ArgsProduct({{1000000}, {120, 144}});

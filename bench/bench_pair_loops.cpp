@@ -35,9 +35,12 @@ using hvsph::Space;
 
 template <class D>
 const char* dim_name() {
-  if constexpr (D::has_axis) return "rz";
-  else if constexpr (D::dims == 1) return "1d";
-  else return "3d";
+  if constexpr (D::has_axis)
+    return "rz";
+  else if constexpr (D::dims == 1)
+    return "1d";
+  else
+    return "3d";
 }
 
 //! Whether the rates at the benchmark's thread count are bit for bit those of one thread.

@@ -52,7 +52,8 @@ void step(benchmark::State& state) {
   if (!bench::set_threads(state, state.range(2))) return;
   const auto make = [&] {
     return bench::make_solver<Space, I>(static_cast<std::size_t>(state.range(0)),
-                                        static_cast<double>(state.range(1)) / 100.0, {}, integrator);
+                                        static_cast<double>(state.range(1)) / 100.0, {},
+                                        integrator);
   };
   auto solver = make();
   // warm-up: allocates the step's buffers (skipped at 10^6, where that is < 1 % of a step) and
@@ -115,7 +116,9 @@ BENCHMARK(step<hvsph::Riemann>)->Name("step/riemann")->Apply(steps);
 BENCHMARK(step<hvsph::Standard<>, hvsph::Integrator::leapfrog>)
     ->Name("step/standard-leapfrog")
     ->Apply(steps);
-BENCHMARK(step<hvsph::Riemann, hvsph::Integrator::leapfrog>)->Name("step/riemann-leapfrog")->Apply(steps);
+BENCHMARK(step<hvsph::Riemann, hvsph::Integrator::leapfrog>)
+    ->Name("step/riemann-leapfrog")
+    ->Apply(steps);
 BENCHMARK(state_check)
     ->Name("state_check")
     ->ArgNames({"n", "threads"})

@@ -41,9 +41,9 @@
 namespace bench {
 
 inline constexpr double adiabatic_index = 1.4;  //!< γ of the ideal gas
-inline constexpr double energy = 2.5;      //!< p = (γ - 1) ρ e = 1 at ρ = 1
-inline constexpr double velocity = 0.05;   //!< amplitude of the sinusoidal velocity
-inline constexpr double energy_wave = 0.1;  //!< relative amplitude of the energy wave
+inline constexpr double energy = 2.5;           //!< p = (γ - 1) ρ e = 1 at ρ = 1
+inline constexpr double velocity = 0.05;        //!< amplitude of the sinusoidal velocity
+inline constexpr double energy_wave = 0.1;      //!< relative amplitude of the energy wave
 
 //! Every benchmark's solver: cubic B-spline, ideal gas.
 template <class D, class I>

@@ -71,7 +71,7 @@ if(HVSPH_BUILD_TESTS AND TARGET shock_tube)
     "x0_outside:--x0:--x0|2"
     "eta_0:--eta:--eta|0"
     "interaction_bogus:--interaction:--interaction|bogus"
-    "integrator_rk4:--integrator must be ssp_rk2 or leapfrog, got 'rk4':--integrator|rk4")
+    "integrator_rk4:--integrator must be ssp_rk2, leapfrog or ssp_rk3, got 'rk4':--integrator|rk4")
   hvsph_add_bad_input_tests(shock_tube ${hvsph_cli_check} "-DOUTPUT=" ${hvsph_cli_bad})
   list(APPEND hvsph_cli_tests ${shock_tube_bad_tests})
 
@@ -173,7 +173,7 @@ if(HVSPH_BUILD_TESTS AND TARGET debris_cloud)
     "projectile_cube:projectile must be sphere, cylinder, rod or disk, got cube:--projectile|cube"
     "snapshots:--snapshots:--snapshots|0"
     "cfl:--cfl:--cfl|0"
-    "integrator:--integrator must be ssp_rk2 or leapfrog, got 'verlet':--integrator|verlet")
+    "integrator:--integrator must be ssp_rk2, leapfrog or ssp_rk3, got 'verlet':--integrator|verlet")
   hvsph_add_bad_input_tests(debris_cloud ${hvsph_debris_check} "-DDIR=" ${hvsph_debris_bad})
   list(APPEND hvsph_debris_tests ${debris_cloud_bad_tests})
   set_tests_properties(${hvsph_debris_tests} PROPERTIES LABELS cli TIMEOUT 300

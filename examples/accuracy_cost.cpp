@@ -97,8 +97,7 @@ Plateau right_plateau(const Row& row) {
     sum += row.r.rho[k];
     ++count;
   }
-  return {sum / count, tube.particle_mass() * (count - 1) / (last - first),
-          exact.rho_star_right()};
+  return {sum / count, tube.particle_mass() * (count - 1) / (last - first), exact.rho_star_right()};
 }
 
 // "Below the coarsest error level, X is the cheapest at k of n levels (by a-b× over the next)".
@@ -169,9 +168,7 @@ std::string explain_plateaus(const RowTable& rows) {
         order(seed.at("riemann2-kc")),
         rows.count("sod") ? order(rows.at("sod").at("riemann2-kc")) : NAN,
         rows.count("sod") ? order(rows.at("sod").at("riemann2")) : NAN,
-        rows.count("sod")
-            ? order(rows.at("sod").at("riemann2-kc"), &R::l1_rho_right_wave)
-            : NAN);
+        rows.count("sod") ? order(rows.at("sod").at("riemann2-kc"), &R::l1_rho_right_wave) : NAN);
     out += line;
   }
   return out;
@@ -289,8 +286,8 @@ int main(int argc, char** argv) {
       const double goal = s.starts_with("riemann2") ? 0.7 : 0.5;
       const double total = order(rows[c][s]);
       std::snprintf(line, sizeof line, "| %s | %.3f | %s | %.2f | %.2f | %.2f |\n", s.c_str(),
-                    total, total >= goal ? "met" : "missed", order(rows[c][s], &R::l1_rho_left_wave),
-                    order(rows[c][s], &R::l1_rho_contact),
+                    total, total >= goal ? "met" : "missed",
+                    order(rows[c][s], &R::l1_rho_left_wave), order(rows[c][s], &R::l1_rho_contact),
                     order(rows[c][s], &R::l1_rho_right_wave));
       doc << line;
     }
@@ -301,8 +298,7 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < schemes.size() + 2; ++k) doc << "---:|";
     doc << '\n';
     const double worst = rows[c]["riemann"].front().r.l1_rho;
-    for (double target = worst; target > rows[c]["riemann2"].back().r.l1_rho * 0.999;
-         target /= 2) {
+    for (double target = worst; target > rows[c]["riemann2"].back().r.l1_rho * 0.999; target /= 2) {
       std::snprintf(line, sizeof line, "| %.2e |", target);
       doc << line;
       std::vector<std::pair<double, std::string>> times;
@@ -322,9 +318,9 @@ int main(int argc, char** argv) {
       }
       if (times.size() >= 2) {
         std::snprintf(line, sizeof line,
-                      "- %s, L1(ρ) = %.1e: **%s** is cheapest, %.1f× faster than %s.\n",
-                      c.c_str(), target, times[0].second.c_str(),
-                      times[1].first / times[0].first, times[1].second.c_str());
+                      "- %s, L1(ρ) = %.1e: **%s** is cheapest, %.1f× faster than %s.\n", c.c_str(),
+                      target, times[0].second.c_str(), times[1].first / times[0].first,
+                      times[1].second.c_str());
         cheapest += line;
       }
       if (times.empty()) {
@@ -342,8 +338,8 @@ int main(int argc, char** argv) {
   doc << "## The answer in words\n\n"
          "For a given error, the cheapest scheme (from the tables above; wall time on one "
          "thread):\n\n"
-      << cheapest
-      << "\n" << summarise(cheapest_levels)
+      << cheapest << "\n"
+      << summarise(cheapest_levels)
       << "One step of `riemann2` costs about 1.5× a step of the others (the gradient pass), "
          "so where it is cheapest it wins on accuracy alone. A leapfrog step costs about half "
          "an SSP-RK2 step (one evaluation instead of two); at the same Courant number its time "

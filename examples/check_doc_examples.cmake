@@ -17,8 +17,8 @@
 #   -DSOURCE=<the .cpp> -DDOC=<architecture.md>, also that the source holds the doc's listing.
 # custom_effect (examples/custom_effect.cpp, docs/architecture.md: a user-written effect, drag
 #   with frictional heating, on a moving slab): the mean velocity against exp(-t/τ) (the pair
-#   forces cancel in the sum; the time step's error only), the energy kept, the effect's vote
-#   named; with -DSOURCE and -DDOC, also that the source holds the doc's listing.
+#   forces cancel in the sum; the time step's error only), the energy kept, every step but the
+#   last limited by the effect's vote; with -DSOURCE and -DDOC, also that the source holds the doc's listing.
 cmake_minimum_required(VERSION 3.25)
 foreach(var IN ITEMS PROGRAM MODE)
   if(NOT ${var})
@@ -153,9 +153,10 @@ elseif(MODE STREQUAL "custom_effect")
   check_range("exp(-t/tau)" ${exact} 0.135335 0.135336)
   value_of(v "energy change" "energy change ${number}")
   check_range("energy change" ${v} 0 1e-3)
-  if(NOT out MATCHES "last limited by friction_heating")
-    message(FATAL_ERROR "custom_effect: the last step was not limited by the effect's vote")
-  endif()
+  value_of(steps "steps" "steps ${number},")
+  value_of(limited "steps limited by the effect" ", ${number} limited by friction_heating")
+  math(EXPR others "${steps} - ${limited}")
+  check_range("steps not limited by the effect (the last, shortened to land on t)" ${others} 0 1)
 else()
   message(FATAL_ERROR "check_doc_examples.cmake: unknown MODE '${MODE}'")
 endif()

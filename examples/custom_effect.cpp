@@ -35,17 +35,22 @@ int main() {
   using Drag = hvsph::Effects<FrictionHeating<D>>;
   using Slab = hvsph::Solver<D, hvsph::CubicBSpline, hvsph::Riemann, hvsph::IdealGas, Drag>;
   hvsph::Particles<D> p;  // ρ = 1, p = 0.4 (e = 1, γ = 1.4), moving at 1 along +x
-  for (int i = 0; i < 200; ++i) p.add(D::Vector(0.005 * (i + 0.5)), D::Vector(1.0), 0.005, 1.0, 1.0);
-  const double tau = 0.02;  // (the Courant step is 0.0024: the effect's vote limits)
+  for (int i = 0; i < 200; ++i)
+    p.add(D::Vector(0.005 * (i + 0.5)), D::Vector(1.0), 0.005, 1.0, 1.0);
+  const double tau = 0.008;  // (the Courant step is about 0.0012: the effect's vote limits)
   Slab slab(std::move(p), {hvsph::IdealGas(1.4)}, {}, {}, Drag{{FrictionHeating<D>{tau}}});
   const hvsph::Budget<D> before = slab.budget();
-  slab.run_until(2.0 * tau);
+  std::size_t limited = 0;  // steps that the effect's vote limited
+  slab.run_until(2.0 * tau, [&](const Slab&, const hvsph::TimeStepInfo& step) {
+    limited += step.limit == hvsph::TimeStepLimit::effect;
+  });
   const hvsph::Budget<D> after = slab.budget();
   // the centre of mass slows as exp(-t/τ): the pair forces cancel in the sum
   const double velocity = after.momentum[0] / after.mass;
   std::printf("mean velocity %.9f (exp(-t/tau) %.9f)\n", velocity, std::exp(-2.0));
   std::printf("kinetic %.6f -> %.6f, internal %.6f -> %.6f\n", before.kinetic, after.kinetic,
               before.internal, after.internal);
-  std::printf("energy change %.3e\n", hvsph::relative_change(before.total_energy(), after.total_energy()));
-  std::printf("steps %zu, last limited by %s\n", slab.steps(), slab.last_step().limited_by());
+  std::printf("energy change %.3e\n",
+              hvsph::relative_change(before.total_energy(), after.total_energy()));
+  std::printf("steps %zu, %zu limited by %s\n", slab.steps(), limited, FrictionHeating<D>::name());
 }

@@ -15,8 +15,7 @@ struct PressureOverRhoSquared {
   hvsph::PairRate<D> rate(const State<D>& i, const State<D>& j,
                           const hvsph::PairGeometry<D>& g) const {
     // ∇_i W_ij = -dW/dr e_ij, so v_ij·∇_i W_ij = -dW/dr (U_i - U_j)
-    const double v_dot_grad =
-        -g.dwdr * (hvsph::axial_velocity(i, g) - hvsph::axial_velocity(j, g));
+    const double v_dot_grad = -g.dwdr * (hvsph::axial_velocity(i, g) - hvsph::axial_velocity(j, g));
     const double pi = i.p / (i.rho * i.rho), pj = j.p / (j.rho * j.rho);
     hvsph::PairRate<D> out;
     out.drho = j.mass * i.rho / j.rho * v_dot_grad;   // continuity, seed eq. (4)
@@ -39,7 +38,8 @@ int main() {
   settings.eta = 1.45;  // the tubes' smoothing rule (docs/tube-settings.md)
   const hvsph::ShockTubeResult r =
       hvsph::simulate_shock_tube(tube, PressureOverRhoSquared{}, settings);
-  std::printf("seed-kbar, %d particles, p/rho^2 SPH without viscosity: L1 rho %.3e, L1 u %.3e, "
-              "L1 p %.3e, energy drift %.1e\n",
-              tube.particles, r.l1_rho, r.l1_u, r.l1_p, r.energy_drift);
+  std::printf(
+      "seed-kbar, %d particles, p/rho^2 SPH without viscosity: L1 rho %.3e, L1 u %.3e, "
+      "L1 p %.3e, energy drift %.1e\n",
+      tube.particles, r.l1_rho, r.l1_u, r.l1_p, r.energy_drift);
 }

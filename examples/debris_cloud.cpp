@@ -92,10 +92,10 @@ void write_summary(const fs::path& file, const Options& o, const hvsph::DebrisCl
       return;
     }
     out << "{\"front_velocity\": " << ref->front << ", \"centroid_velocity\": " << ref->centre
-        << ", \"rear_velocity\": " << ref->rear << ", \"relative_error\": {\"front\": "
-        << json_number(v.front / ref->front - 1.0) << ", \"centroid\": "
-        << json_number(v.centre / ref->centre - 1.0) << ", \"rear\": "
-        << json_number(v.rear / ref->rear - 1.0) << "}},\n";
+        << ", \"rear_velocity\": " << ref->rear
+        << ", \"relative_error\": {\"front\": " << json_number(v.front / ref->front - 1.0)
+        << ", \"centroid\": " << json_number(v.centre / ref->centre - 1.0)
+        << ", \"rear\": " << json_number(v.rear / ref->rear - 1.0) << "}},\n";
   };
   const double axial_momentum_error =
       std::abs(r.final.momentum[0] - r.initial.momentum[0]) / std::abs(r.initial.momentum[0]);
@@ -103,11 +103,12 @@ void write_summary(const fs::path& file, const Options& o, const hvsph::DebrisCl
   out << "  \"case\": \"" << c.name << "\",\n  \"geometry\": \"" << o.geometry
       << "\",\n  \"interaction\": \"" << o.interaction << "\",\n  \"integrator\": \""
       << hvsph::to_string(o.settings.integrator) << "\",\n";
-  out << "  \"projectile\": {\"shape\": \"" << scene.projectile_shape << "\", \"diameter_mm\": "
-      << scene.diameter << ", \"length_mm\": " << scene.length << ", \"material\": \""
-      << scene.projectile_material << "\"},\n";
-  out << "  \"plate\": {\"thickness_mm\": " << scene.plate_thickness << ", \"radius_mm\": "
-      << scene.resolved_plate_radius() << ", \"material\": \"" << scene.plate_material << "\"},\n";
+  out << "  \"projectile\": {\"shape\": \"" << scene.projectile_shape
+      << "\", \"diameter_mm\": " << scene.diameter << ", \"length_mm\": " << scene.length
+      << ", \"material\": \"" << scene.projectile_material << "\"},\n";
+  out << "  \"plate\": {\"thickness_mm\": " << scene.plate_thickness
+      << ", \"radius_mm\": " << scene.resolved_plate_radius() << ", \"material\": \""
+      << scene.plate_material << "\"},\n";
   out << "  \"impact_velocity\": " << scene.velocity << ",\n  \"t_end_us\": " << scene.t_end
       << ",\n  \"spacing_mm\": " << scene.spacing << ",\n";
   out << "  \"front_velocity\": " << json_number(v.front) << ",\n";
@@ -141,8 +142,8 @@ void write_summary(const fs::path& file, const Options& o, const hvsph::DebrisCl
   out << "  \"particles\": " << r.particles << ",\n  \"steps\": " << r.steps
       << ",\n  \"wall_time_s\": " << json_number(r.wall_seconds) << ",\n";
   out << "  \"budgets\": {\n"
-      << "    \"mass\": {\"initial\": " << json_number(r.initial.mass) << ", \"final\": "
-      << json_number(r.final.mass) << ", \"relative_error\": "
+      << "    \"mass\": {\"initial\": " << json_number(r.initial.mass)
+      << ", \"final\": " << json_number(r.final.mass) << ", \"relative_error\": "
       << json_number(hvsph::relative_change(r.initial.mass, r.final.mass)) << "},\n"
       << "    \"momentum\": {\"initial\": " << vector_json<D>(r.initial.momentum)
       << ", \"final\": " << vector_json<D>(r.final.momentum)
@@ -150,8 +151,8 @@ void write_summary(const fs::path& file, const Options& o, const hvsph::DebrisCl
       << "    \"total_energy\": {\"initial\": " << json_number(r.initial.total_energy())
       << ", \"final\": " << json_number(r.final.total_energy()) << ", \"relative_error\": "
       << json_number(hvsph::relative_change(r.initial.total_energy(), r.final.total_energy()))
-      << ", \"kinetic_final\": " << json_number(r.final.kinetic) << ", \"internal_final\": "
-      << json_number(r.final.internal) << "}\n  }\n}\n";
+      << ", \"kinetic_final\": " << json_number(r.final.kinetic)
+      << ", \"internal_final\": " << json_number(r.final.internal) << "}\n  }\n}\n";
   hvsph::detail::close_output(out, file, "debris_cloud");
 }
 
@@ -187,10 +188,11 @@ int run(const Options& o, const hvsph::DebrisCloudCase& c, const hvsph::DebrisCl
       const double aspect = static_cast<double>(style.height) / style.width;
       const double z_hi = 1.05 * hvsph::weighted_quantile(z_mass, 0.995) + 1.0;
       const double z_lo = -0.4 * z_hi;
-      const double r_hi = std::max(0.5 * (z_hi - z_lo) * aspect,
-                                   1.05 * std::max(scene.resolved_plate_radius(),
-                                                   hvsph::weighted_quantile(r_mass, 0.995)));
-      const double z_mid = 0.5 * (z_lo + z_hi), z_half = std::max(0.5 * (z_hi - z_lo), r_hi / aspect);
+      const double r_hi = std::max(
+          0.5 * (z_hi - z_lo) * aspect,
+          1.05 * std::max(scene.resolved_plate_radius(), hvsph::weighted_quantile(r_mass, 0.995)));
+      const double z_mid = 0.5 * (z_lo + z_hi),
+                   z_half = std::max(0.5 * (z_hi - z_lo), r_hi / aspect);
       style.window = std::array<double, 4>{z_mid - z_half, z_mid + z_half, -r_hi, r_hi};
       if (o.pictures) {
         std::snprintf(name, sizeof name, "cloud_%04d.png", k);
@@ -204,9 +206,9 @@ int run(const Options& o, const hvsph::DebrisCloudCase& c, const hvsph::DebrisCl
   write_summary(dir / "summary.json", o, c, scene, result, def);
   const auto& v = result.velocities;
   std::cout << c.name << " (" << o.geometry << ", " << o.interaction << ", "
-            << hvsph::to_string(o.settings.integrator) << "): "
-            << result.particles << " particles, " << result.steps << " steps, "
-            << std::setprecision(3) << result.wall_seconds << " s\n";
+            << hvsph::to_string(o.settings.integrator) << "): " << result.particles
+            << " particles, " << result.steps << " steps, " << std::setprecision(3)
+            << result.wall_seconds << " s\n";
   std::cout << std::setprecision(4) << "  u_c1 front " << v.front << " km/s, u_c2 centre "
             << v.centre << " km/s, u_c4 rear " << v.rear << " km/s";
   if (c.experiment) {
@@ -221,8 +223,8 @@ int run(const Options& o, const hvsph::DebrisCloudCase& c, const hvsph::DebrisCl
 
 //! The run with the interaction called --interaction (hvsph/interaction/named.hpp).
 template <class D>
-int run_geometry(const Options& o, const hvsph::DebrisCloudCase& c,
-                 const hvsph::DebrisCloud& scene, int snapshots) {
+int run_geometry(const Options& o, const hvsph::DebrisCloudCase& c, const hvsph::DebrisCloud& scene,
+                 int snapshots) {
   return hvsph::with_interaction_named<hvsph::DebrisCloudInteractions>(
       o.interaction,
       [&]<class I>(const hvsph::NamedInteraction<I>&) { return run<D, I>(o, c, scene, snapshots); },
@@ -245,7 +247,8 @@ int main(int argc, char** argv) {
   Options o;
   hvsph::DebrisCloud scene;
   std::string cases;
-  for (const auto& c : hvsph::debris_cloud_cases()) cases += std::string("\n  ") + c.name + ": " + c.description;
+  for (const auto& c : hvsph::debris_cloud_cases())
+    cases += std::string("\n  ") + c.name + ": " + c.description;
   app.add_option("--case", o.case_name, "Preset of seed section 5:" + cases)->type_name("NAME");
   app.add_option("--geometry", o.geometry, "rz (axisymmetric) or 3d")->type_name("rz|3d");
   app.add_option("--interaction", o.interaction, interaction_help())
@@ -275,7 +278,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   std::string integrator = hvsph::to_string(o.settings.integrator);
   app.add_option("--integrator", integrator,
-                 "ssp_rk2 (two rate evaluations a step) or leapfrog (one a step)")
+                 "ssp_rk2 (two rate evaluations a step), leapfrog (one a step) or ssp_rk3 (three, "
+                 "third order)")
       ->type_name("NAME")
       ->capture_default_str();
   app.add_flag("--overwrite", o.overwrite, "Allow replacing files in --output-dir");
@@ -321,7 +325,8 @@ int main(int argc, char** argv) {
     } catch (const hvsph::SimulationFault& e) {
       std::cerr << "debris_cloud: the run stopped: " << e.what() << "\n";
       try {
-        if (!hvsph_examples::write_last_good<hvsph::Axisymmetric>(e, o.output_dir, "debris_cloud") &&
+        if (!hvsph_examples::write_last_good<hvsph::Axisymmetric>(e, o.output_dir,
+                                                                  "debris_cloud") &&
             !hvsph_examples::write_last_good<hvsph::Space>(e, o.output_dir, "debris_cloud")) {
           std::cerr << "debris_cloud: no last good state to write\n";
         }

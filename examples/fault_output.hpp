@@ -18,8 +18,8 @@ bool write_last_good(const hvsph::SimulationFault& fault, const std::filesystem:
   if (good == nullptr) return false;
   const std::filesystem::path file = dir / "last_good.vtu";
   hvsph::write_vtu(file, good->particles, good->pressure);
-  std::cerr << program << ": wrote the last good state (step " << good->steps << ", t = "
-            << good->time << ") to " << file.string() << "\n";
+  std::cerr << program << ": wrote the last good state (step " << good->steps
+            << ", t = " << good->time << ") to " << file.string() << "\n";
   return true;
 }
 

@@ -41,7 +41,9 @@ using example::UsageError;
 
 // The run-time interaction name picks a compiled type through hvsph::shock_tube_schemes(), the
 // shock-tube subset of the library's name table (hvsph/interaction/named.hpp).
-std::string known_interactions() { return hvsph::detail::joined_names(hvsph::shock_tube_schemes()); }
+std::string known_interactions() {
+  return hvsph::detail::joined_names(hvsph::shock_tube_schemes());
+}
 
 std::string join(const std::vector<double>& values) {
   std::string out;
@@ -65,13 +67,20 @@ struct Parameter {
 };
 
 constexpr std::array<Parameter, 14> parameters{{
-    {"left.rho", "--left", "density"},   {"left.u", "--left", "velocity"},
-    {"left.p", "--left", "pressure"},    {"right.rho", "--right", "density"},
-    {"right.u", "--right", "velocity"},  {"right.p", "--right", "pressure"},
-    {"gamma_left", "--gamma-left", ""},  {"gamma_right", "--gamma-right", ""},
-    {"domain", "--domain", ""},          {"x0", "--x0", ""},
-    {"t_end", "--t-end", ""},            {"particles", "--particles", ""},
-    {"eta", "--eta", ""},                {"courant", "--cfl", ""},
+    {"left.rho", "--left", "density"},
+    {"left.u", "--left", "velocity"},
+    {"left.p", "--left", "pressure"},
+    {"right.rho", "--right", "density"},
+    {"right.u", "--right", "velocity"},
+    {"right.p", "--right", "pressure"},
+    {"gamma_left", "--gamma-left", ""},
+    {"gamma_right", "--gamma-right", ""},
+    {"domain", "--domain", ""},
+    {"x0", "--x0", ""},
+    {"t_end", "--t-end", ""},
+    {"particles", "--particles", ""},
+    {"eta", "--eta", ""},
+    {"courant", "--cfl", ""},
 }};
 
 //! Rewrites a library message "Where: left.rho must be > 0, got -1" in terms of the options,
@@ -88,8 +97,8 @@ std::string option_message(const std::string& what, const CLI::App& app,
     if (option.starts_with("--gamma-") && app.count(option) == 0 && app.count("--gamma") > 0) {
       option = "--gamma";
     }
-    std::string message = option + ":" + (p.label.empty() ? "" : " " + std::string(p.label)) +
-                          what.substr(space);
+    std::string message =
+        option + ":" + (p.label.empty() ? "" : " " + std::string(p.label)) + what.substr(space);
     if (app.count(option) == 0) message += " (from --case " + case_name + ")";
     return message;
   }
@@ -121,8 +130,8 @@ void write_csv(const std::string& output, bool overwrite, const hvsph::ShockTube
   if (!out) throw std::runtime_error("--output: cannot open '" + output + "' for writing");
   out << "x,rho,u,p,e,rho_exact,u_exact,p_exact\n";
   for (std::size_t i = 0; i < r.x.size(); ++i) {
-    for (const double v : {r.x[i], r.rho[i], r.u[i], r.p[i], r.e[i], r.rho_exact[i],
-                           r.u_exact[i]}) {
+    for (const double v :
+         {r.x[i], r.rho[i], r.u[i], r.p[i], r.e[i], r.rho_exact[i], r.u_exact[i]}) {
       out << number(v) << ',';
     }
     out << number(r.p_exact[i]) << '\n';
@@ -156,8 +165,8 @@ std::string write_last_good(const hvsph::SimulationFault& fault, const std::stri
   }
   out.close();
   if (!out) return "writing the last good state to '" + file + "' failed";
-  return "wrote the last good state (step " + std::to_string(good->steps) + ", t = " +
-         number(good->time) + ") to " + file;
+  return "wrote the last good state (step " + std::to_string(good->steps) +
+         ", t = " + number(good->time) + ") to " + file;
 }
 
 }  // namespace
@@ -209,7 +218,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   std::string integrator = hvsph::to_string(settings.integrator);
   app.add_option("--integrator", integrator,
-                 "ssp_rk2 (two rate evaluations a step) or leapfrog (one a step)")
+                 "ssp_rk2 (two rate evaluations a step), leapfrog (one a step) or ssp_rk3 (three, "
+                 "third order)")
       ->type_name("NAME")
       ->capture_default_str();
   app.add_flag("--json", json, "Print the results as one JSON object");
@@ -292,27 +302,24 @@ int main(int argc, char** argv) {
     } else {
       const hvsph::ShockTube& t = tube;
       s << "case           " << case_name << "  (left " << number(t.left.rho) << ","
-        << number(t.left.u) << "," << number(t.left.p) << " | right " << number(t.right.rho)
-        << "," << number(t.right.u) << "," << number(t.right.p) << ", gamma "
-        << number(t.gamma_left) << " | " << number(t.gamma_right) << ", x0 " << number(t.x0)
-        << ", domain " << number(t.domain_lo) << "," << number(t.domain_hi) << ", t_end "
-        << number(t.t_end) << ")\n"
-        << "interaction    " << interaction->name << "  (eta " << number(settings.eta)
-        << ", cfl " << number(settings.courant) << ", " << hvsph::to_string(settings.integrator)
+        << number(t.left.u) << "," << number(t.left.p) << " | right " << number(t.right.rho) << ","
+        << number(t.right.u) << "," << number(t.right.p) << ", gamma " << number(t.gamma_left)
+        << " | " << number(t.gamma_right) << ", x0 " << number(t.x0) << ", domain "
+        << number(t.domain_lo) << "," << number(t.domain_hi) << ", t_end " << number(t.t_end)
         << ")\n"
+        << "interaction    " << interaction->name << "  (eta " << number(settings.eta) << ", cfl "
+        << number(settings.courant) << ", " << hvsph::to_string(settings.integrator) << ")\n"
         << "particles      " << r.x.size() << " in domain at t_end (" << t.particles
         << " at t = 0), " << r.particles_total << " total\n"
-        << std::scientific << std::setprecision(6)
-        << "L1 rho         " << r.l1_rho << "\n"
+        << std::scientific << std::setprecision(6) << "L1 rho         " << r.l1_rho << "\n"
         << "L1 u           " << r.l1_u << "\n"
         << "L1 p           " << r.l1_p << "\n"
-        << std::fixed << std::setprecision(3)
-        << "wall time      " << r.wall_seconds << " s\n"
+        << std::fixed << std::setprecision(3) << "wall time      " << r.wall_seconds << " s\n"
         << "steps          " << r.steps << "\n"
-        << std::scientific
-        << "energy drift   " << r.energy_drift << "  (|dE|/E of the whole tube)\n"
-        << std::defaultfloat << std::setprecision(10)
-        << "exact p*       " << exact.p_star() << (exact.vacuum() ? "  (vacuum)" : "") << "\n"
+        << std::scientific << "energy drift   " << r.energy_drift
+        << "  (|dE|/E of the whole tube)\n"
+        << std::defaultfloat << std::setprecision(10) << "exact p*       " << exact.p_star()
+        << (exact.vacuum() ? "  (vacuum)" : "") << "\n"
         << "exact u*       " << exact.u_star() << "\n";
       if (!output.empty()) s << "output         " << output << "\n";
     }

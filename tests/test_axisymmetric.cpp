@@ -77,8 +77,8 @@ void check_rz_conservation() {
       const Axisymmetric::Vector x{(k + 0.5 + 0.2 * u(rng)) * spacing,
                                    (l + 0.5 + 0.2 * u(rng)) * spacing};
       const double rho = density * (1.0 + 0.1 * u(rng));
-      p.add(x, {0.5 * u(rng), 0.5 * u(rng)},
-            Axisymmetric::ring_mass(rho, x[1], spacing * spacing), rho, energy * (1.0 + 0.2 * u(rng)));
+      p.add(x, {0.5 * u(rng), 0.5 * u(rng)}, Axisymmetric::ring_mass(rho, x[1], spacing * spacing),
+            rho, energy * (1.0 + 0.2 * u(rng)));
     }
   }
   GasSolver<Axisymmetric, I> solver(std::move(p), {hvsph::IdealGas(1.4)});
@@ -109,7 +109,8 @@ TEST_CASE_TEMPLATE("RZ: a homologous flow v = a x has dρ/dt = -3aρ, at the axi
 
 TEST_CASE("RZ: a uniform gas at rest is in exact equilibrium down to the axis") {
   const auto rest = [](const Eigen::Vector2d&) { return Eigen::Vector2d::Zero().eval(); };
-  GasSolver<Axisymmetric, hvsph::Riemann> solver(ring_lattice(20, 12, rest), {hvsph::IdealGas(1.4)});
+  GasSolver<Axisymmetric, hvsph::Riemann> solver(ring_lattice(20, 12, rest),
+                                                 {hvsph::IdealGas(1.4)});
   const auto& rates = solver.evaluate_rates();
   const auto& p = solver.particles();
   int interior = 0;

@@ -111,7 +111,9 @@ const std::vector<BadInput>& bad_inputs() {
        },
        "ShockTube: left.rho must be > 0, got -1"},
       {"`ExactRiemann` with right density 0",
-       [] { hvsph::ExactRiemann({1.0, 0.0, 1.0}, {0.0, 0.0, 0.1}, 1.4); },
+       [] {
+         hvsph::ExactRiemann({1.0, 0.0, 1.0}, {0.0, 0.0, 0.1}, 1.4);
+       },
        "ExactRiemann: right.rho must be > 0, got 0"},
       {"`NohImplosion` with density 0",
        [] {
@@ -162,11 +164,9 @@ const std::vector<BadInput>& bad_inputs() {
        [] { read_spoiled_checkpoint("h", [](Particles<Line>& p) { p.h[0] = 0.0; }); },
        "corrupt: particles.h[0] must be > 0, got 0", true},
       // ---- non-positive sound speed ---------------------------------------------------------
-      {"`MieGruneisen` with c0 = 0",
-       [] { hvsph::MieGruneisen(2.7, 0.0, 1.4, 2.0); },
+      {"`MieGruneisen` with c0 = 0", [] { hvsph::MieGruneisen(2.7, 0.0, 1.4, 2.0); },
        "MieGruneisen: c0 must be > 0, got 0"},
-      {"`MieGruneisen` with c0 = -5.3",
-       [] { hvsph::MieGruneisen(2.7, -5.3, 1.4, 2.0); },
+      {"`MieGruneisen` with c0 = -5.3", [] { hvsph::MieGruneisen(2.7, -5.3, 1.4, 2.0); },
        "MieGruneisen: c0 must be > 0, got -5.3"},
       {"`PlateImpact` whose flyer material has c0 = -1",
        [] {
@@ -193,7 +193,9 @@ const std::vector<BadInput>& bad_inputs() {
        },
        "ShockTube: gamma_right must be > 1, got 1"},
       {"`ExactRiemann` with γ = 0.9",
-       [] { hvsph::ExactRiemann({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 0.9); },
+       [] {
+         hvsph::ExactRiemann({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 0.9);
+       },
        "ExactRiemann: gamma_left must be > 1, got 0.9"},
       {"`NohImplosion` with γ = 1",
        [] {
@@ -220,8 +222,7 @@ const std::vector<BadInput>& bad_inputs() {
        [] { hvsph::MieGruneisen(-2.7, 5.3, 1.4, 2.0); },
        "MieGruneisen: rho0 must be > 0, got -2.7"},
       {"`MieGruneisen` with reference density ρ0 = NaN",
-       [] { hvsph::MieGruneisen(qnan, 5.3, 1.4, 2.0); }, 
-       "MieGruneisen: rho0 must be > 0, got nan"},
+       [] { hvsph::MieGruneisen(qnan, 5.3, 1.4, 2.0); }, "MieGruneisen: rho0 must be > 0, got nan"},
       {"`MieGruneisen` with Γ0 = -2", [] { hvsph::MieGruneisen(2.7, 5.3, 1.4, -2.0); },
        "MieGruneisen: gamma0 must be >= 0, got -2"},
       {"`MieGruneisen` with a tensile cut-off p_min = 1 (> 0)",
@@ -259,9 +260,8 @@ const std::vector<BadInput>& bad_inputs() {
       {"`Particles::add` with velocity v_y = +inf",
        [] {
          Particles<Space> p;
-         p.add(Space::Vector::Zero(), Space::Vector(0.0, std::numeric_limits<double>::infinity(),
-                                                    0.0),
-               1.0, 1.0, 1.0);
+         p.add(Space::Vector::Zero(),
+               Space::Vector(0.0, std::numeric_limits<double>::infinity(), 0.0), 1.0, 1.0, 1.0);
        },
        "Particles::add (particle 0): velocity[1] must be finite, got inf"},
       {"`Particles::add` with energy NaN",
@@ -393,7 +393,10 @@ const std::vector<BadInput>& bad_inputs() {
       // ---- a spacing larger than a body -----------------------------------------------------
       {"`Sphere` of diameter 1 at spacing 2", [] { Sphere{1.0}.validate(2.0); },
        "Sphere: diameter must be >= spacing 2, got 1"},
-      {"`Cylinder` of length 0.1 at spacing 0.2", [] { Cylinder{5.0, 0.1}.validate(0.2); },
+      {"`Cylinder` of length 0.1 at spacing 0.2",
+       [] {
+         Cylinder{5.0, 0.1}.validate(0.2);
+       },
        "Cylinder: length must be >= spacing 0.2, got 0.1"},
       {"`Plate` of thickness 0.1 at spacing 0.2 in `impact_scene`",
        [] {
@@ -497,9 +500,9 @@ const std::vector<BadInput>& bad_inputs() {
          s.integrator = static_cast<hvsph::Integrator>(7);
          s.validate();
        },
-       "SolverSettings: integrator must be ssp_rk2 (0) or leapfrog (1), got 7"},
+       "SolverSettings: integrator must be ssp_rk2 (0), leapfrog (1) or ssp_rk3 (2), got 7"},
       {"`integrator_named` with \"rk4\"", [] { hvsph::integrator_named("rk4"); },
-       "integrator must be ssp_rk2 or leapfrog, got 'rk4'"},
+       "integrator must be ssp_rk2, leapfrog or ssp_rk3, got 'rk4'"},
       {"`simulate_shock_tube` with Courant number -1",
        [] {
          hvsph::SolverSettings s;
@@ -619,14 +622,15 @@ TEST_CASE("bad bodies are refused before any particle is added") {
   CHECK(p.size() == plate);
   // A bad body later in the list stops the earlier ones too.
   CHECK(contains(what_of([&] {
-          hvsph::add_bodies(p, 0.2, sphere_at(-3.0), Body<Sphere>{Sphere{1.0}, -5.0, 0.0});
-        }),
+                   hvsph::add_bodies(p, 0.2, sphere_at(-3.0), Body<Sphere>{Sphere{1.0}, -5.0, 0.0});
+                 }),
                  "Body (Sphere): density must be > 0, got 0"));
   CHECK(p.size() == plate);
   // A bad particle is not added either.
   CHECK(contains(what_of([&] {
-          p.add(Axisymmetric::Vector(qnan, 1.0), Axisymmetric::Vector::Zero(), 1.0, 1.0, 0.0);
-        }),
+                   p.add(Axisymmetric::Vector(qnan, 1.0), Axisymmetric::Vector::Zero(), 1.0, 1.0,
+                         0.0);
+                 }),
                  "position[0] must be finite, got nan"));
   CHECK(p.size() == plate);
 }

@@ -274,42 +274,47 @@ TEST_CASE("bad input is rejected with messages naming the parameter and value") 
   const hvsph::Material& al = hvsph::find_material("al2024-t4");
   const Plate plate{2.0, 10.0};
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  CHECK(what_of([] { Sphere{-1.0}.validate(spacing); }) ==
-        "Sphere: diameter must be > 0, got -1");
+  CHECK(what_of([] { Sphere{-1.0}.validate(spacing); }) == "Sphere: diameter must be > 0, got -1");
   CHECK(what_of([] { Sphere{0.1}.validate(spacing); }) ==
         "Sphere: diameter must be >= spacing 0.2, got 0.1");
-  CHECK(what_of([] { Cylinder{0.0, 5.0}.validate(spacing); }) ==
-        "Cylinder: diameter must be > 0, got 0");
-  CHECK(what_of([nan] { Cylinder{1.0, nan}.validate(spacing); }) ==
-        "Cylinder: length must be > 0, got nan");
-  CHECK(what_of([] { Plate{0.1, 10.0}.validate(spacing); }) ==
-        "Plate: thickness must be >= spacing 0.2, got 0.1");
-  CHECK(what_of([] { Plate{1.0, 0.15}.validate(spacing); }) ==
-        "Plate: radius must be >= spacing 0.2, got 0.15");
+  CHECK(what_of([] {
+          Cylinder{0.0, 5.0}.validate(spacing);
+        }) == "Cylinder: diameter must be > 0, got 0");
+  CHECK(what_of([nan] {
+          Cylinder{1.0, nan}.validate(spacing);
+        }) == "Cylinder: length must be > 0, got nan");
+  CHECK(what_of([] {
+          Plate{0.1, 10.0}.validate(spacing);
+        }) == "Plate: thickness must be >= spacing 0.2, got 0.1");
+  CHECK(what_of([] {
+          Plate{1.0, 0.15}.validate(spacing);
+        }) == "Plate: radius must be >= spacing 0.2, got 0.15");
   CHECK(what_of([] { Plate{1.0, 5.0}.validate(0.0); }) == "Plate: spacing must be > 0, got 0");
-  CHECK(what_of([] { built<Axisymmetric>(Body<Cylinder>{Cylinder{1.0, 1.0}, 0.0, 0.0}); }) ==
-        "Body (Cylinder): density must be > 0, got 0");
+  CHECK(what_of([] {
+          built<Axisymmetric>(Body<Cylinder>{Cylinder{1.0, 1.0}, 0.0, 0.0});
+        }) == "Body (Cylinder): density must be > 0, got 0");
   CHECK(what_of([nan] {
           built<Space>(Body<Sphere>{Sphere{1.0}, 0.0, rho, nan});
         }) == "Body (Sphere): velocity must be finite, got nan");
   // One spacing across in 3D: no cell centre (at √2 Δ/2 from the axis) is inside.
-  CHECK(contains(what_of([] { built<Space>(Body<Sphere>{Sphere{spacing}, 0.0, rho}); }),
+  CHECK(contains(what_of([] {
+                   built<Space>(Body<Sphere>{Sphere{spacing}, 0.0, rho});
+                 }),
                  "add_body (Sphere): spacing must be small enough"));
   CHECK(built<Axisymmetric>(Body<Sphere>{Sphere{spacing}, 0.0, rho}).size() == 1);
 
   CHECK(what_of([&] {
           hvsph::impact_scene<Axisymmetric>(Sphere{2.0}, plate, 6.7, al, al, spacing, -0.1);
-        }) == "impact: gap must be >= 0 (a negative gap overlaps the projectile with the plate), "
-              "got -0.1");
-  CHECK(what_of([&] {
-          hvsph::impact_scene<Space>(Sphere{2.0}, plate, nan, al, al, spacing);
-        }) == "impact: velocity must be > 0, got nan");
+        }) ==
+        "impact: gap must be >= 0 (a negative gap overlaps the projectile with the plate), "
+        "got -0.1");
+  CHECK(what_of([&] { hvsph::impact_scene<Space>(Sphere{2.0}, plate, nan, al, al, spacing); }) ==
+        "impact: velocity must be > 0, got nan");
   CHECK(what_of([&] {
           hvsph::impact_scene<Axisymmetric>(Sphere{2.0}, plate, -1.0, al, al, spacing);
         }) == "impact: velocity must be > 0, got -1");
-  CHECK(what_of([&] {
-          hvsph::impact_scene<Axisymmetric>(Sphere{2.0}, plate, 6.7, al, al, 0.0);
-        }) == "impact: spacing must be > 0, got 0");
+  CHECK(what_of([&] { hvsph::impact_scene<Axisymmetric>(Sphere{2.0}, plate, 6.7, al, al, 0.0); }) ==
+        "impact: spacing must be > 0, got 0");
   CHECK(what_of([&] {
           hvsph::impact_scene<Axisymmetric>(Sphere{2.0}, Plate{0.1, 10.0}, 6.7, al, al, spacing);
         }) == "Plate: thickness must be >= spacing 0.2, got 0.1");

@@ -40,51 +40,89 @@ hvsph::Particles<Line> gas(int n, double v, bool mirror) {
 }  // namespace
 
 TEST_CASE("gas at rest beside a reflecting wall stays at rest") {
-  SolverOf<hvsph::Riemann, hvsph::Boundaries<Wall>> solver(gas(100, 0.0, false), {hvsph::IdealGas(1.4)},
-                                                          {}, {}, {}, hvsph::Boundaries<Wall>{{Wall{}}});
+  SolverOf<hvsph::Riemann, hvsph::Boundaries<Wall>> solver(
+      gas(100, 0.0, false), {hvsph::IdealGas(1.4)}, {}, {}, {}, hvsph::Boundaries<Wall>{{Wall{}}});
   const hvsph::Rates<Line>& r = solver.evaluate_rates();
   // the first ten particles (the rest reach the free surface at x = 1 within the run)
   for (std::size_t i = 0; i < 10; ++i) CHECK(std::abs(r.dv[solver.particles().id[i]][0]) < 1e-12);
 }
 
+//! Density of the shocked gas next to the plane: the mean over the particles in x ∈ (0, 0.15).
+template <class P>
+double shocked_density(const P& p) {
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.x[i][0] > 0.0 && p.x[i][0] < 0.15) {
+      sum += p.rho[i];
+      ++count;
+    }
+  }
+  return sum / count;
+}
+
+// The two runs are the same problem, and bit for bit the same discretisation as long as no
+// particle of the collision reaches the plane x = 0. The Riemann schemes let the first particle
+// reach it at the stagnation point (the two slabs' first particles then pass each other, where
+// the wall reflects its particle within the stage): from there on the two runs are two
+// discretisations, compared by the shocked density.
 TEST_CASE_TEMPLATE("a slab striking a reflecting wall is half of the symmetric collision", I,
                    hvsph::Riemann, hvsph::Standard<>, hvsph::Riemann2) {
   const double t_end = 0.15;
-  SolverOf<I, hvsph::Boundaries<Wall>> wall(gas(100, -1.0, false), {hvsph::IdealGas(1.4)}, {}, {}, {},
-                                            hvsph::Boundaries<Wall>{{Wall{}}});
+  SolverOf<I, hvsph::Boundaries<Wall>> wall(gas(100, -1.0, false), {hvsph::IdealGas(1.4)}, {}, {},
+                                            {}, hvsph::Boundaries<Wall>{{Wall{}}});
   SolverOf<I> both(gas(100, -1.0, true), {hvsph::IdealGas(1.4)});
-  // the same steps: the collision's time step is that of the wall run
+  bool crossed = false;
+  int steps_same = 0;
+  double worst_x = 0.0, worst_rho = 0.0, densest_same = 0.0;
+  std::vector<double> x_wall(100), rho_wall(100), x_both(200), rho_both(200);
   while (wall.time() < t_end) {
     const hvsph::TimeStepInfo info = wall.step(t_end - wall.time());
-    both.step(info.dt);
+    both.step(info.dt);  // the same steps: the collision's is the wall run's
+    for (std::size_t i = 0; i < 100; ++i) {
+      x_wall[wall.particles().id[i]] = wall.particles().x[i][0];
+      rho_wall[wall.particles().id[i]] = wall.particles().rho[i];
+    }
+    for (std::size_t i = 0; i < 200; ++i) {
+      x_both[both.particles().id[i]] = both.particles().x[i][0];
+      rho_both[both.particles().id[i]] = both.particles().rho[i];
+    }
+    for (std::size_t k = 0; k < 100; ++k) crossed = crossed || x_both[2 * k] <= 0.0;
+    if (crossed) break;
+    ++steps_same;
+    for (std::size_t k = 0; k < 100; ++k) {  // particle 2k of the collision is k of the wall run
+      worst_x = std::max(worst_x, std::abs(x_wall[k] - x_both[2 * k]));
+      worst_rho = std::max(worst_rho, std::abs(rho_wall[k] - rho_both[2 * k]));
+      densest_same = std::max(densest_same, rho_wall[k]);
+      CHECK(x_wall[k] > 0.0);
+    }
   }
-  std::vector<double> x_wall(100), x_both(200), rho_wall(100), rho_both(200);
-  for (std::size_t i = 0; i < 100; ++i) {
-    x_wall[wall.particles().id[i]] = wall.particles().x[i][0];
-    rho_wall[wall.particles().id[i]] = wall.particles().rho[i];
-  }
-  for (std::size_t i = 0; i < 200; ++i) {
-    x_both[both.particles().id[i]] = both.particles().x[i][0];
-    rho_both[both.particles().id[i]] = both.particles().rho[i];
-  }
-  double worst_x = 0.0, worst_rho = 0.0, densest = 0.0;
-  for (std::size_t k = 0; k < 100; ++k) {  // particle 2k of the collision is k of the wall run
-    worst_x = std::max(worst_x, std::abs(x_wall[k] - x_both[2 * k]));
-    worst_rho = std::max(worst_rho, std::abs(rho_wall[k] - rho_both[2 * k]));
-    densest = std::max(densest, rho_wall[k]);
-    CHECK(x_wall[k] > 0.0);
-  }
+  CAPTURE(steps_same);
+  CAPTURE(densest_same);
   CAPTURE(worst_x);
   CAPTURE(worst_rho);
-  CHECK(densest > 2.0);  // the reflected shock compressed the gas
+  MESSAGE("steps the same: " << steps_same << ", densest then " << densest_same);
+  CHECK(densest_same > 1.5);  // compressed against the plane while the runs were the same
   CHECK(worst_x < 1e-10);
   CHECK(worst_rho < 1e-9);
+  if constexpr (std::is_same_v<I, hvsph::Standard<>>)
+    CHECK(!crossed);  // viscosity keeps them apart
+  wall.run_until(t_end);
+  both.run_until(t_end);
+  const double rho_w = shocked_density(wall.particles()), rho_b = shocked_density(both.particles());
+  CAPTURE(rho_w);
+  CAPTURE(rho_b);
+  CHECK(rho_w > 2.0);  // the reflected shock compressed the gas
+  CHECK(std::abs(rho_w - rho_b) < 0.02 * rho_b);
+  for (const V& x : wall.particles().x) CHECK(x[0] > 0.0);
 }
 
 TEST_CASE("the RZ axis mirror and the held layers are a solver's own boundaries") {
-  using RZ = hvsph::Solver<hvsph::Axisymmetric, hvsph::CubicBSpline, hvsph::Riemann, hvsph::IdealGas>;
-  static_assert(std::is_same_v<RZ::BoundaryList,
-                               hvsph::Boundaries<hvsph::AxisMirror<hvsph::Axisymmetric>, hvsph::HeldLayers>>);
+  using RZ =
+      hvsph::Solver<hvsph::Axisymmetric, hvsph::CubicBSpline, hvsph::Riemann, hvsph::IdealGas>;
+  static_assert(
+      std::is_same_v<RZ::BoundaryList,
+                     hvsph::Boundaries<hvsph::AxisMirror<hvsph::Axisymmetric>, hvsph::HeldLayers>>);
   using Planar = SolverOf<hvsph::Riemann, hvsph::Boundaries<Wall>>;
   static_assert(std::is_same_v<Planar::BoundaryList, hvsph::Boundaries<hvsph::HeldLayers, Wall>>);
   static_assert(!SolverOf<hvsph::Riemann>::Evaluator::has_ghosts);

@@ -53,11 +53,10 @@ bool same_bits(const V& a, const V& b) {
 template <class D>
 std::size_t first_difference(const hvsph::Particles<D>& a, const hvsph::Particles<D>& b) {
   for (std::size_t i = 0; i < a.size(); ++i) {
-    const bool same = same_bits(a.x[i], b.x[i]) && same_bits(a.v[i], b.v[i]) &&
-                      same_bits(a.m[i], b.m[i]) && same_bits(a.rho[i], b.rho[i]) &&
-                      same_bits(a.e[i], b.e[i]) && same_bits(a.h[i], b.h[i]) &&
-                      a.material[i] == b.material[i] && a.held[i] == b.held[i] &&
-                      a.id[i] == b.id[i];
+    const bool same =
+        same_bits(a.x[i], b.x[i]) && same_bits(a.v[i], b.v[i]) && same_bits(a.m[i], b.m[i]) &&
+        same_bits(a.rho[i], b.rho[i]) && same_bits(a.e[i], b.e[i]) && same_bits(a.h[i], b.h[i]) &&
+        a.material[i] == b.material[i] && a.held[i] == b.held[i] && a.id[i] == b.id[i];
     if (!same) return i;
   }
   return a.size();
@@ -143,7 +142,8 @@ Impact make_impact(hvsph::Integrator integrator = hvsph::Integrator::ssp_rk2) {
 
 }  // namespace
 
-constexpr hvsph::Integrator integrators[] = {hvsph::Integrator::ssp_rk2, hvsph::Integrator::leapfrog};
+constexpr hvsph::Integrator integrators[] = {hvsph::Integrator::ssp_rk2,
+                                             hvsph::Integrator::leapfrog};
 
 TEST_CASE("a restarted 1D Riemann2 shock tube continues bit for bit") {
   const std::vector<hvsph::IdealGas> gases{hvsph::IdealGas(1.4), hvsph::IdealGas(1.4)};
@@ -236,7 +236,8 @@ TEST_CASE("read_checkpoint refuses bad files, naming the file and the fault") {
   expect(runtime_what_of([&] { hvsph::read_checkpoint<hvsph::Plane>(rz_file); }), rz_file,
          "wrong geometry");
 
-  for (const std::size_t keep : {std::size_t{4}, std::size_t{30}, good.size() / 2, good.size() - 3}) {
+  for (const std::size_t keep :
+       {std::size_t{4}, std::size_t{30}, good.size() / 2, good.size() - 3}) {
     CAPTURE(keep);
     const fs::path f = dir.path / ("cut" + std::to_string(keep) + ".ckp");
     write_bytes(f, std::vector<char>(good.begin(), good.begin() + static_cast<long>(keep)));
@@ -266,7 +267,8 @@ TEST_CASE("read_checkpoint refuses bad files, naming the file and the fault") {
   const auto old_file = hvsph::read_checkpoint<hvsph::Line>(f3);
   CHECK(old_file.settings.integrator == hvsph::Integrator::ssp_rk2);
   CHECK(old_file.state.rates.drho.empty());
-  CHECK(first_difference(old_file.particles, hvsph::read_checkpoint<hvsph::Line>(line_file).particles) ==
+  CHECK(first_difference(old_file.particles,
+                         hvsph::read_checkpoint<hvsph::Line>(line_file).particles) ==
         old_file.particles.size());
   // A version-2 file: no effects energy and no declared fields (8 + 4 bytes) before the end
   // marker; it reads the same particles and state.
@@ -277,7 +279,8 @@ TEST_CASE("read_checkpoint refuses bad files, naming the file and the fault") {
   const fs::path f5 = dir.path / "version2.ckp";
   write_bytes(f5, version_2);
   const auto v2_file = hvsph::read_checkpoint<hvsph::Line>(f5);
-  CHECK(first_difference(v2_file.particles, hvsph::read_checkpoint<hvsph::Line>(line_file).particles) ==
+  CHECK(first_difference(v2_file.particles,
+                         hvsph::read_checkpoint<hvsph::Line>(line_file).particles) ==
         v2_file.particles.size());
   CHECK(v2_file.fields.empty());
   std::vector<char> version_4 = good;

@@ -34,20 +34,19 @@ namespace {
 // The library's policies.
 
 template <class D>
-constexpr bool library_policies_fit =
-    hvsph::Dimension<D> && hvsph::Kernel<hvsph::CubicBSpline, D> &&
-    hvsph::NeighbourSearch<hvsph::CellList<D>, D> &&
-    hvsph::NeighbourSearch<hvsph::BruteForceSearch<D>, D> &&
-    hvsph::PairInteraction<hvsph::Standard<>, D> &&
-    hvsph::PairInteraction<hvsph::Standard<hvsph::MonaghanViscosity, hvsph::NoHeatFlux>, D> &&
-    hvsph::PairInteraction<hvsph::Standard<hvsph::NoViscosity, hvsph::ArtificialConductivity>, D> &&
-    hvsph::PairInteraction<hvsph::Standard<hvsph::NoViscosity, hvsph::NoHeatFlux>, D> &&
-    hvsph::PairInteraction<hvsph::Riemann, D> && hvsph::PairInteraction<hvsph::Riemann2, D> &&
-    hvsph::PairInteraction<hvsph::RiemannKinematic, D> &&
-    hvsph::PairInteraction<hvsph::Riemann2Kinematic, D> &&
-    hvsph::PairInteraction<hvsph::RiemannNoCohesion, D> &&
-    hvsph::PairInteraction<hvsph::RiemannKinematicNoCohesion, D> &&
-    hvsph::PairInteraction<hvsph::Riemann2NoCohesion, D>;
+constexpr bool library_policies_fit = hvsph::Dimension<D>&& hvsph::Kernel<hvsph::CubicBSpline, D>&&
+    hvsph::NeighbourSearch<hvsph::CellList<D>, D>&& hvsph::NeighbourSearch<
+        hvsph::BruteForceSearch<D>, D>&& hvsph::PairInteraction<hvsph::Standard<>, D>&&
+        hvsph::PairInteraction<hvsph::Standard<hvsph::MonaghanViscosity, hvsph::NoHeatFlux>, D>&&
+            hvsph::PairInteraction<
+                hvsph::Standard<hvsph::NoViscosity, hvsph::ArtificialConductivity>, D>&&
+                hvsph::PairInteraction<hvsph::Standard<hvsph::NoViscosity, hvsph::NoHeatFlux>, D>&&
+                    hvsph::PairInteraction<hvsph::Riemann, D>&& hvsph::PairInteraction<
+                        hvsph::Riemann2, D>&& hvsph::PairInteraction<hvsph::RiemannKinematic, D>&&
+                        hvsph::PairInteraction<hvsph::Riemann2Kinematic, D>&&
+                            hvsph::PairInteraction<hvsph::RiemannNoCohesion, D>&&
+                                hvsph::PairInteraction<hvsph::RiemannKinematicNoCohesion, D>&&
+                                    hvsph::PairInteraction<hvsph::Riemann2NoCohesion, D>;
 
 static_assert(library_policies_fit<Line>);
 static_assert(library_policies_fit<Plane>);

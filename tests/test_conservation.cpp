@@ -6,7 +6,6 @@
 
 #include "support.hpp"
 
-
 #include <hvsph/analysis/conservation.hpp>
 #include <hvsph/dimension/cartesian.hpp>
 #include <hvsph/eos/ideal_gas.hpp>
@@ -111,8 +110,8 @@ TEST_CASE_TEMPLATE("50 steps: mass exact, momentum and total energy conserved", 
   const double mass_before = mass_in_id_order(solver.particles());
   double momentum_scale = 0.0;  // Σ m (|v| + c): the size of momentum fluxes in the system
   for (std::size_t i = 0; i < solver.particles().size(); ++i) {
-    momentum_scale += solver.particles().m[i] *
-                      (std::abs(solver.particles().v[i][0]) + solver.sound_speed(i));
+    momentum_scale +=
+        solver.particles().m[i] * (std::abs(solver.particles().v[i][0]) + solver.sound_speed(i));
   }
   for (int k = 0; k < 50; ++k) solver.step();
   REQUIRE(solver.steps() == 50);
@@ -122,7 +121,8 @@ TEST_CASE_TEMPLATE("50 steps: mass exact, momentum and total energy conserved", 
   // Masses never change: each particle keeps its mass bitwise, and so does the total summed
   // in creation order (the solver reorders memory every 16 steps).
   bool masses_kept = true;
-  for (std::size_t i = 0; i < p.size(); ++i) masses_kept = masses_kept && p.m[i] == initial.m[p.id[i]];
+  for (std::size_t i = 0; i < p.size(); ++i)
+    masses_kept = masses_kept && p.m[i] == initial.m[p.id[i]];
   CHECK(masses_kept);
   CHECK(mass_in_id_order(p) == mass_before);
   CHECK(std::abs(after.mass - before.mass) <= 1e-15 * before.mass);  // summation order only
@@ -186,39 +186,54 @@ TEST_CASE("Solver constructor rejects bad input, naming the field") {
   {  // material index out of range
     Particles<Line> p = random_particles(1u, 10);
     p.material[7] = 1;
-    const std::string what = what_of([&] { S s(p, {IdealGas(1.4)}); (void)s; });
+    const std::string what = what_of([&] {
+      S s(p, {IdealGas(1.4)});
+      (void)s;
+    });
     CAPTURE(what);
     CHECK(contains(what, "particles.material[7]"));
     CHECK(contains(what, "< 1"));
   }
   {  // empty particle set
-    const std::string what = what_of([] { S s(Particles<Line>{}, {IdealGas(1.4)}); (void)s; });
+    const std::string what = what_of([] {
+      S s(Particles<Line>{}, {IdealGas(1.4)});
+      (void)s;
+    });
     CAPTURE(what);
     CHECK(contains(what, "particles"));
     CHECK(contains(what, "empty"));
   }
   {  // no materials
-    const std::string what = what_of([] { S s(random_particles(1u, 10), {}); (void)s; });
+    const std::string what = what_of([] {
+      S s(random_particles(1u, 10), {});
+      (void)s;
+    });
     CAPTURE(what);
     CHECK(contains(what, "materials"));
   }
   {  // bad settings
     hvsph::SolverSettings settings;
     settings.courant = 0.0;
-    const std::string what =
-        what_of([&] { S s(random_particles(1u, 10), {IdealGas(1.4)}, {}, settings); (void)s; });
+    const std::string what = what_of([&] {
+      S s(random_particles(1u, 10), {IdealGas(1.4)}, {}, settings);
+      (void)s;
+    });
     CAPTURE(what);
     CHECK(contains(what, "courant"));
     settings = {};
     settings.eta = -1.0;
-    CHECK(contains(
-        what_of([&] { S s(random_particles(1u, 10), {IdealGas(1.4)}, {}, settings); (void)s; }),
-        "eta"));
+    CHECK(contains(what_of([&] {
+                     S s(random_particles(1u, 10), {IdealGas(1.4)}, {}, settings);
+                     (void)s;
+                   }),
+                   "eta"));
     settings = {};
     settings.reorder_every = 0;
-    CHECK(contains(
-        what_of([&] { S s(random_particles(1u, 10), {IdealGas(1.4)}, {}, settings); (void)s; }),
-        "reorder_every"));
+    CHECK(contains(what_of([&] {
+                     S s(random_particles(1u, 10), {IdealGas(1.4)}, {}, settings);
+                     (void)s;
+                   }),
+                   "reorder_every"));
   }
 }
 
@@ -233,14 +248,10 @@ TEST_CASE("Particles::add rejects non-finite or non-positive input, naming it") 
     std::string names;
   };
   const std::vector<Case> cases{
-      {V(nan), V(0.0), 1.0, 1.0, 1.0, "position"},
-      {V(inf), V(0.0), 1.0, 1.0, 1.0, "position"},
-      {V(0.0), V(nan), 1.0, 1.0, 1.0, "velocity"},
-      {V(0.0), V(0.0), 0.0, 1.0, 1.0, "mass"},
-      {V(0.0), V(0.0), -1.0, 1.0, 1.0, "mass"},
-      {V(0.0), V(0.0), nan, 1.0, 1.0, "mass"},
-      {V(0.0), V(0.0), 1.0, 0.0, 1.0, "density"},
-      {V(0.0), V(0.0), 1.0, -3.0, 1.0, "density"},
+      {V(nan), V(0.0), 1.0, 1.0, 1.0, "position"}, {V(inf), V(0.0), 1.0, 1.0, 1.0, "position"},
+      {V(0.0), V(nan), 1.0, 1.0, 1.0, "velocity"}, {V(0.0), V(0.0), 0.0, 1.0, 1.0, "mass"},
+      {V(0.0), V(0.0), -1.0, 1.0, 1.0, "mass"},    {V(0.0), V(0.0), nan, 1.0, 1.0, "mass"},
+      {V(0.0), V(0.0), 1.0, 0.0, 1.0, "density"},  {V(0.0), V(0.0), 1.0, -3.0, 1.0, "density"},
       {V(0.0), V(0.0), 1.0, 1.0, nan, "energy"},
   };
   for (const Case& c : cases) {

@@ -74,8 +74,8 @@ void check_coarse_cloud(double spacing) {
   scene.spacing = spacing;
   scene.plate_thickness = 2.0 * spacing;
   bool axis_ok = true;
-  const auto result = hvsph::simulate_debris_cloud<D, I>(
-      scene, 2, [&](const auto& solver, double, int) {
+  const auto result =
+      hvsph::simulate_debris_cloud<D, I>(scene, 2, [&](const auto& solver, double, int) {
         const auto& p = solver.particles();
         for (std::size_t i = 0; i < p.size(); ++i) {
           if constexpr (D::has_axis) axis_ok = axis_ok && p.x[i][1] >= 0.0;
@@ -113,7 +113,7 @@ TEST_CASE("4-1289 and 4-1291 in RZ at 0.2 mm, riemann-nc: u_c2 within 5 % of the
     const auto r = hvsph::simulate_debris_cloud<hvsph::Axisymmetric, hvsph::RiemannNoCohesion>(
         c.scene, 1, [](const auto&, double, int) {});
     MESSAGE(std::string(name) << ": u_c1 " << r.velocities.front << ", u_c2 " << r.velocities.centre
-                 << ", u_c4 " << r.velocities.rear << " km/s");
+                              << ", u_c4 " << r.velocities.rear << " km/s");
     CHECK(r.velocities.centre == doctest::Approx(c.experiment->centre).epsilon(0.05));
     CHECK(r.final.mass == doctest::Approx(r.initial.mass).epsilon(1e-14));
     CHECK(hvsph::relative_change(r.initial.total_energy(), r.final.total_energy()) <= 1e-3);

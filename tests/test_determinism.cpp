@@ -65,8 +65,7 @@ Outcome<hvsph::Line> shock_tube_run() {
   hvsph::Particles<hvsph::Line> p;
   for (int i = -8; i < n; ++i) p.add(V((i + 0.5) * dx - 1.0), V(0.0), dx, 1.0, 2.5, 0, i < 0);
   for (int i = 0; i < n / 8 + 8; ++i) {
-    p.add(V((i + 0.5) * 8.0 * dx), V(0.0), dx, 0.125, 0.1 / ((gamma - 1.0) * 0.125), 1,
-          i >= n / 8);
+    p.add(V((i + 0.5) * 8.0 * dx), V(0.0), dx, 0.125, 0.1 / ((gamma - 1.0) * 0.125), 1, i >= n / 8);
   }
   hvsph::SolverSettings settings;
   settings.eta = 1.45;

@@ -76,15 +76,18 @@ TEST_CASE_TEMPLATE("a free slab falls on the exact parabola under ConstantAccele
 }
 
 TEST_CASE("held particles keep their velocity under ConstantAcceleration") {
-  hvsph::Particles<Line> p = slab(60, 0.0);
-  for (int k = 0; k < 4; ++k) p.held[k] = 1;
+  // a cold slab (p ≈ 0): the free particles fall freely, the four held ones stay
+  hvsph::Particles<Line> p;
+  for (int i = 0; i < 60; ++i) p.add(V((i + 0.5) / 60.0), V(0.0), 1.0 / 60.0, 1.0, 1e-10, 0, i < 4);
   SolverOf<hvsph::Riemann, hvsph::Effects<Gravity>> solver(
       p, {hvsph::IdealGas(1.4)}, {}, {}, hvsph::Effects<Gravity>{{Gravity{V(-1.0)}}});
   solver.run_until(0.2);
   const hvsph::Particles<Line>& q = solver.particles();
   for (std::size_t i = 0; i < q.size(); ++i) {
-    if (q.held[i]) CHECK(q.v[i][0] == 0.0);
-    else CHECK(q.v[i][0] < 0.0);
+    if (q.held[i])
+      CHECK(q.v[i][0] == 0.0);
+    else
+      CHECK(q.v[i][0] == doctest::Approx(-0.2).epsilon(1e-4));
   }
 }
 
@@ -104,15 +107,24 @@ TEST_CASE("an isothermal column on a reflecting wall stays at rest under gravity
   using Column = SolverOf<hvsph::Riemann, hvsph::Effects<Gravity>, hvsph::Boundaries<Wall>>;
   Column solver(p, {hvsph::IdealGas(1.4)}, {}, {}, hvsph::Effects<Gravity>{{Gravity{V(-g)}}},
                 hvsph::Boundaries<Wall>{{Wall{0, 0.0, 1.0}}});
-  const double t_end = 6.0;  // two sound crossings of the column (c = 1)
-  double fastest = 0.0;
+  const double t_end = 6.0;                        // two sound crossings of the column (c = 1)
+  double fastest_early = 0.0, fastest_late = 0.0;  // in the first and the last third
   while (solver.time() < t_end) {
     solver.step(t_end - solver.time());
+    double fastest = 0.0;
     for (const V& v : solver.particles().v) fastest = std::max(fastest, std::abs(v[0]));
+    if (solver.time() < t_end / 3) fastest_early = std::max(fastest_early, fastest);
+    if (solver.time() > 2 * t_end / 3) fastest_late = std::max(fastest_late, fastest);
   }
-  CAPTURE(fastest);
-  // at rest to a small fraction of the sound speed, against a free fall of g t = 6
-  CHECK(fastest < 0.02);
+  CAPTURE(fastest_early);
+  CAPTURE(fastest_late);
+  MESSAGE("fastest |v| / c: " << fastest_early << " in the first third, " << fastest_late
+                              << " in the last");
+  // at rest to Mach 0.05 (the particles settle into the discrete balance of the SPH sums), where
+  // a free fall would reach g t = 6, and not growing
+  CHECK(fastest_early < 0.05);
+  CHECK(fastest_late < 0.05);
+  CHECK(fastest_late <= 1.5 * fastest_early);
   for (const V& x : solver.particles().x) CHECK(x[0] > 0.0);
 }
 
@@ -134,7 +146,8 @@ static_assert(hvsph::Effect<SlowClock, Line>);
 TEST_CASE("an effect's time-step vote limits the step and is named; its after-stage action runs") {
   std::size_t calls = 0;
   SolverOf<hvsph::Riemann, hvsph::Effects<SlowClock>> solver(
-      slab(50, 0.0), {hvsph::IdealGas(1.4)}, {}, {}, hvsph::Effects<SlowClock>{{SlowClock{&calls}}});
+      slab(50, 0.0), {hvsph::IdealGas(1.4)}, {}, {},
+      hvsph::Effects<SlowClock>{{SlowClock{&calls}}});
   const hvsph::TimeStepInfo info = solver.step();
   CHECK(info.dt == 1e-3);
   CHECK(info.limit == hvsph::TimeStepLimit::effect);
@@ -153,7 +166,8 @@ TEST_CASE("a bad ConstantAcceleration or ReflectingWall is refused, naming it") 
   using Wall = hvsph::ReflectingWall<Line>;
   const std::string bad_wall = what_of([] {
     SolverOf<hvsph::Riemann, hvsph::Boundaries<Wall>> solver(
-        slab(20, 0.0), {hvsph::IdealGas(1.4)}, {}, {}, {}, hvsph::Boundaries<Wall>{{Wall{0, 0.0, 2.0}}});
+        slab(20, 0.0), {hvsph::IdealGas(1.4)}, {}, {}, {},
+        hvsph::Boundaries<Wall>{{Wall{0, 0.0, 2.0}}});
   });
   CHECK(contains(bad_wall, "ReflectingWall"));
   CHECK(contains(bad_wall, "side"));

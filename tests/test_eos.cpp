@@ -43,8 +43,8 @@ double fd_sound_speed_squared(const Eos& eos, double rho, double e, double e_sca
   const double de = 1e-5 * (std::abs(e) + e_scale);
   const double dp_drho =
       (eos.state(rho + drho, e).pressure - eos.state(rho - drho, e).pressure) / (2.0 * drho);
-  const double dp_de = (eos.state(rho, e + de).pressure - eos.state(rho, e - de).pressure) /
-                       (2.0 * de);
+  const double dp_de =
+      (eos.state(rho, e + de).pressure - eos.state(rho, e - de).pressure) / (2.0 * de);
   const double p = eos.state(rho, e).pressure;
   return dp_drho + p / (rho * rho) * dp_de;
 }
@@ -106,17 +106,24 @@ TEST_CASE("IdealGas: gamma <= 1 or not finite is rejected, naming gamma and the 
   const std::vector<std::pair<double, std::string>> bad{{1.0, "1"}, {0.5, "0.5"}, {-2.0, "-2"}};
   for (const auto& [bad_gamma, text] : bad) {
     const double gamma = bad_gamma;  // a copy: clang 14 cannot capture structured bindings
-    const std::string what = what_of([&] { IdealGas g(gamma); (void)g; });
+    const std::string what = what_of([&] {
+      IdealGas g(gamma);
+      (void)g;
+    });
     CAPTURE(what);
     CHECK(contains(what, "IdealGas: gamma must"));
     CHECK(contains(what, "got " + text));
   }
-  const std::string what_nan =
-      what_of([] { IdealGas g(std::numeric_limits<double>::quiet_NaN()); (void)g; });
+  const std::string what_nan = what_of([] {
+    IdealGas g(std::numeric_limits<double>::quiet_NaN());
+    (void)g;
+  });
   CHECK(contains(what_nan, "gamma"));
   CHECK(contains(what_nan, "nan"));
-  const std::string what_inf =
-      what_of([] { IdealGas g(std::numeric_limits<double>::infinity()); (void)g; });
+  const std::string what_inf = what_of([] {
+    IdealGas g(std::numeric_limits<double>::infinity());
+    (void)g;
+  });
   CHECK(contains(what_inf, "gamma"));
   CHECK(contains(what_inf, "inf"));
   CHECK_NOTHROW(IdealGas(1.0000001));
@@ -291,8 +298,8 @@ TEST_CASE("MieGruneisen: expansion branch p = rho0 c0^2 mu + Gamma0 rho0 e is li
                             2.0 * eos.state(rho, e).pressure;
       CHECK(std::abs(second) <= 1e-13 * scale);
       const double de = 0.3;
-      const double second_e = eos.state(rho, e - de).pressure +
-                              eos.state(rho, e + de).pressure - 2.0 * eos.state(rho, e).pressure;
+      const double second_e = eos.state(rho, e - de).pressure + eos.state(rho, e + de).pressure -
+                              2.0 * eos.state(rho, e).pressure;
       CHECK(std::abs(second_e) <= 1e-13 * scale);
       // slopes: (∂p/∂ρ)_e = c0², (∂p/∂e)_ρ = Γ0 ρ0
       const double slope =
@@ -302,8 +309,7 @@ TEST_CASE("MieGruneisen: expansion branch p = rho0 c0^2 mu + Gamma0 rho0 e is li
           (eos.state(rho, e + de).pressure - eos.state(rho, e - de).pressure) / (2.0 * de);
       CHECK(rel_close(slope_e, gamma0 * rho0, 1e-12));
       CHECK(std::abs(eos.state(rho, e).pressure -
-                     (rho0 * c0 * c0 * (rho / rho0 - 1.0) + gamma0 * rho0 * e)) <=
-            1e-13 * scale);
+                     (rho0 * c0 * c0 * (rho / rho0 - 1.0) + gamma0 * rho0 * e)) <= 1e-13 * scale);
     }
   }
 }
@@ -325,7 +331,10 @@ TEST_CASE("MieGruneisen: compression branch is p_H + Gamma0 rho0 (e - e_H)") {
 
 TEST_CASE("MieGruneisen: constructor rejects bad parameters, naming each") {
   const auto make = [](double r0, double c, double s, double g, double pm) {
-    return [=] { MieGruneisen eos(r0, c, s, g, pm); (void)eos; };
+    return [=] {
+      MieGruneisen eos(r0, c, s, g, pm);
+      (void)eos;
+    };
   };
   const double ninf = -std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();

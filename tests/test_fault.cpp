@@ -32,7 +32,8 @@ using Tube = hvsph::Solver<hvsph::Line, hvsph::CubicBSpline, hvsph::Riemann, hvs
 hvsph::Particles<hvsph::Line> strong_tube(int n_left = 200) {
   const double dx = 0.5 / n_left;
   hvsph::Particles<hvsph::Line> p;
-  for (int i = -8; i < n_left; ++i) p.add(V((i + 0.5) * dx - 0.5), V(0.0), dx, 1.0, 2500.0, 0, i < 0);
+  for (int i = -8; i < n_left; ++i)
+    p.add(V((i + 0.5) * dx - 0.5), V(0.0), dx, 1.0, 2500.0, 0, i < 0);
   for (int i = 0; i < n_left / 8 + 8; ++i) {
     p.add(V((i + 0.5) * 8.0 * dx), V(0.0), dx, 0.125, 2.0, 0, i >= n_left / 8);
   }

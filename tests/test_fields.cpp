@@ -94,7 +94,8 @@ TEST_CASE("declared fields exist only in the solver whose effect declares them")
   CHECK(names.size() == 11);
   CHECK(names[9] == "tracer");
   CHECK(names[10] == "stages");
-  CHECK(solver.memory_bytes() >= plain.memory_bytes() + p.size() * (sizeof(double) + sizeof(std::uint32_t)));
+  CHECK(solver.memory_bytes() >=
+        plain.memory_bytes() + p.size() * (sizeof(double) + sizeof(std::uint32_t)));
 }
 
 TEST_CASE("declared fields move with their particles, and their hooks reach them") {
@@ -105,9 +106,9 @@ TEST_CASE("declared fields move with their particles, and their hooks reach them
   for (std::size_t i = 0; i < p.size(); ++i) {
     moved_along = moved_along && p.fields.get<TracerField>()[i] == 7.0 + 0.5 * p.id[i];
     counted = counted && p.fields.get<StageCount>()[i] == 40;  // SSP-RK2: two stages a step
-    reordered = reordered || p.id[i] != p.size() - 1 - i;
+    reordered = reordered || p.id[i] != i;
   }
-  CHECK(reordered);
+  CHECK(reordered);  // (they were made in reverse order of x, and the solver sorted them)
   CHECK(moved_along);
   CHECK(counted);
 }
@@ -118,7 +119,8 @@ TEST_CASE("declared fields are checkpointed and restored, and the run goes on bi
   for (int k = 0; k < 6; ++k) solver.step();
   const auto file = dir.path / "traced.ckp";
   hvsph::write_checkpoint(file, solver);
-  Traced resumed = hvsph::restore_solver<Traced>(hvsph::read_checkpoint<Line>(file), {hvsph::IdealGas(1.4)});
+  Traced resumed =
+      hvsph::restore_solver<Traced>(hvsph::read_checkpoint<Line>(file), {hvsph::IdealGas(1.4)});
   for (int k = 0; k < 7; ++k) {
     solver.step();
     resumed.step();
@@ -134,8 +136,9 @@ TEST_CASE("declared fields are checkpointed and restored, and the run goes on bi
   CHECK(same);
   CHECK(b.fields.get<StageCount>()[0] == 26);
   // a solver without the effect has no such field, and says so
-  const std::string what = runtime_what_of(
-      [&] { hvsph::restore_solver<Plain>(hvsph::read_checkpoint<Line>(file), {hvsph::IdealGas(1.4)}); });
+  const std::string what = runtime_what_of([&] {
+    hvsph::restore_solver<Plain>(hvsph::read_checkpoint<Line>(file), {hvsph::IdealGas(1.4)});
+  });
   CHECK(contains(what, "tracer"));
   CHECK(contains(what, "do not declare"));
 }

@@ -128,7 +128,7 @@ TEST_CASE("the leapfrog evaluates the rates once a step, SSP-RK2 twice") {
     SolverOf<hvsph::Riemann, CountingSearch> solver(pulse(100), {hvsph::IdealGas(1.4)}, {},
                                                     settings);
     const std::size_t at_start = solver.search().builds;  // the constructor's
-    for (int k = 0; k < 40; ++k) solver.step();             // across two re-sortings (16, 32)
+    for (int k = 0; k < 40; ++k) solver.step();           // across two re-sortings (16, 32)
     const std::size_t per_40 = solver.search().builds - at_start;
     if (integrator == Integrator::ssp_rk2) {
       CHECK(per_40 == 80);

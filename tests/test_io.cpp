@@ -150,9 +150,9 @@ Png parse_png(const std::vector<std::uint8_t>& file) {
   CHECK(types.back() == "IEND");
 
   REQUIRE(stream.size() >= 2 + 5 + 4);
-  CHECK((stream[0] & 0x0F) == 8);                   // deflate
+  CHECK((stream[0] & 0x0F) == 8);                  // deflate
   CHECK((stream[0] * 256 + stream[1]) % 31 == 0);  // header check bits
-  CHECK((stream[1] & 0x20) == 0);                   // no preset dictionary
+  CHECK((stream[1] & 0x20) == 0);                  // no preset dictionary
   std::size_t at = 2;
   for (bool final = false; !final;) {
     REQUIRE(at + 5 <= stream.size());
@@ -227,12 +227,12 @@ TEST_CASE_TEMPLATE("write_vtu writes every field of 1D, RZ and 3D particles, exa
 
   const std::map<std::string, VtkArray> arrays = vtk_arrays(text);
   const std::map<std::string, std::pair<std::string, int>> expected{
-      {"Points", {"Float64", 3}},          {"connectivity", {"Int64", 1}},
-      {"offsets", {"Int64", 1}},           {"types", {"UInt8", 1}},
-      {"velocity", {"Float64", 3}},        {"density", {"Float64", 1}},
-      {"pressure", {"Float64", 1}},        {"internal_energy", {"Float64", 1}},
-      {"material", {"Int32", 1}},          {"id", {"UInt32", 1}},
-      {"mass", {"Float64", 1}},            {"smoothing_length", {"Float64", 1}}};
+      {"Points", {"Float64", 3}},   {"connectivity", {"Int64", 1}},
+      {"offsets", {"Int64", 1}},    {"types", {"UInt8", 1}},
+      {"velocity", {"Float64", 3}}, {"density", {"Float64", 1}},
+      {"pressure", {"Float64", 1}}, {"internal_energy", {"Float64", 1}},
+      {"material", {"Int32", 1}},   {"id", {"UInt32", 1}},
+      {"mass", {"Float64", 1}},     {"smoothing_length", {"Float64", 1}}};
   CHECK(arrays.size() == expected.size());
   for (const auto& entry : expected) {
     const std::string& name = entry.first;
@@ -450,8 +450,9 @@ TEST_CASE("write_png and write_side_view_png refuse bad sizes and name unwritabl
   }
   {
     const Particles<Axisymmetric> p = sample_particles<Axisymmetric>();
-    const std::string what = what_of(
-        [&] { hvsph::write_side_view_png(dir.path / "x.png", p, {0, 800, 0.05, false, std::nullopt}); });
+    const std::string what = what_of([&] {
+      hvsph::write_side_view_png(dir.path / "x.png", p, {0, 800, 0.05, false, std::nullopt});
+    });
     CAPTURE(what);
     CHECK(contains(what, "style.width"));
   }

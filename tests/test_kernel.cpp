@@ -20,9 +20,12 @@ static_assert(hvsph::Kernel<CubicBSpline, hvsph::Line>);
 //! Measure of a spherical shell of radius r in `Dims` dimensions: 2 (two points), 2πr, 4πr².
 template <int Dims>
 double shell(double r) {
-  if constexpr (Dims == 1) return 2.0;
-  else if constexpr (Dims == 2) return 2.0 * std::numbers::pi * r;
-  else return 4.0 * std::numbers::pi * r * r;
+  if constexpr (Dims == 1)
+    return 2.0;
+  else if constexpr (Dims == 2)
+    return 2.0 * std::numbers::pi * r;
+  else
+    return 4.0 * std::numbers::pi * r * r;
 }
 
 //! ∫_0^{2h} W(r) shell(r) dr by composite 5-point Gauss-Legendre on `panels` equal panels.
@@ -32,9 +35,8 @@ template <int Dims>
 double integral_of_kernel(double h, int panels) {
   constexpr std::array<double, 5> node{0.0, -0.5384693101056831, 0.5384693101056831,
                                        -0.9061798459386640, 0.9061798459386640};
-  constexpr std::array<double, 5> weight{0.5688888888888889, 0.4786286704993665,
-                                         0.4786286704993665, 0.2369268850561891,
-                                         0.2369268850561891};
+  constexpr std::array<double, 5> weight{0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
+                                         0.2369268850561891, 0.2369268850561891};
   const double support = CubicBSpline::support * h;
   const double width = support / panels;
   double sum = 0.0;
@@ -140,8 +142,8 @@ void check_shape() {
   const double below = 1.0 - 1e-9, above = 1.0 + 1e-9;
   CHECK(std::abs(CubicBSpline::value<Dims>(below, h) - CubicBSpline::value<Dims>(above, h)) <=
         2.0 * 2e-9 * 0.75 * sigma);
-  CHECK(std::abs(CubicBSpline::gradient<Dims>(below, h) -
-                 CubicBSpline::gradient<Dims>(above, h)) <= 2.0 * 2e-9 * 3.0 * sigma / h);
+  CHECK(std::abs(CubicBSpline::gradient<Dims>(below, h) - CubicBSpline::gradient<Dims>(above, h)) <=
+        2.0 * 2e-9 * 3.0 * sigma / h);
   // The exact value at the joint from the two pieces: inner 1 - 1.5 + 0.75 = 0.25 = outer 0.25·1³.
   CHECK(std::abs(CubicBSpline::value<Dims>(1.0, h) - 0.25 * sigma) <= 1e-15 * sigma);
   // Slope at the joint: inner -3 + 2.25 = -0.75 = outer -0.75·1².

@@ -35,15 +35,17 @@ void check_interface() {
     const long row = std::lround(p.x[i][1] / spacing - 0.5);
     auto [it, fresh] = rows.try_emplace(row, -std::numeric_limits<double>::infinity(),
                                         std::numeric_limits<double>::infinity());
-    if (p.material[i] == 0) it->second.first = std::max(it->second.first, p.x[i][0]);
-    else it->second.second = std::min(it->second.second, p.x[i][0]);
+    if (p.material[i] == 0)
+      it->second.first = std::max(it->second.first, p.x[i][0]);
+    else
+      it->second.second = std::min(it->second.second, p.x[i][0]);
   }
   double worst = -std::numeric_limits<double>::infinity();
   for (const auto& [row, z] : rows) {
     if (row < 10) worst = std::max(worst, z.first - z.second);  // away from the bodies' edge
   }
   MESSAGE("deepest projectile particle past the plate's rear of its row: " << worst / spacing
-                                                                            << " spacings");
+                                                                           << " spacings");
   CHECK(worst < spacing);
   // Pressure of the shocked plate near the axis, between the contact (at u t) and the plate's
   // shock (at U_s t), against the impedance match of the two Hugoniots.

@@ -452,8 +452,10 @@ TEST_CASE("CellList: a reused search gives the same lists as a fresh one, for an
         flat.push_back(std::numeric_limits<std::uint32_t>::max());
       }
       CHECK(mismatches == 0);
-      if (threads == 1) reference.push_back(flat);
-      else CHECK(flat == reference[step]);
+      if (threads == 1)
+        reference.push_back(flat);
+      else
+        CHECK(flat == reference[step]);
     }
   }
 #if defined(_OPENMP)

@@ -50,7 +50,8 @@ PairGeometry<Line> geometry(const V& xa, double ha, const V& xb, double hb) {
   g.r = dx.norm();
   g.e_ij = dx / g.r;
   g.h_ij = 0.5 * (ha + hb);
-  g.dwdr = 0.5 * (CubicBSpline::gradient<1>(g.r / ha, ha) + CubicBSpline::gradient<1>(g.r / hb, hb));
+  g.dwdr =
+      0.5 * (CubicBSpline::gradient<1>(g.r / ha, ha) + CubicBSpline::gradient<1>(g.r / hb, hb));
   return g;
 }
 
@@ -92,16 +93,16 @@ std::vector<std::pair<Particle, Particle>> sample_pairs() {
   b_receding.v = 0.9;  // U_b > U_a: receding
   pairs.push_back({a, b_receding});
   Particle b_left = b;
-  b_left.x = -0.19;  // b to the left of a, between 1 and 2 smoothing lengths
-  pairs.push_back({a, b_left});        // a moves right, away from b: receding
-  b_left.v = 1.1;                      // b catches up with a: approaching
+  b_left.x = -0.19;              // b to the left of a, between 1 and 2 smoothing lengths
+  pairs.push_back({a, b_left});  // a moves right, away from b: receding
+  b_left.v = 1.1;                // b catches up with a: approaching
   pairs.push_back({a, b_left});
-  Particle c = a;                      // same pressure, different e (a contact discontinuity)
+  Particle c = a;  // same pressure, different e (a contact discontinuity)
   c.x = 0.05;
   c.e = 0.4;
   c.rho = 3.0;
   c.v = -0.6;
-  c.grad_p = 11.0;                     // steep, of opposite sign to the centred difference
+  c.grad_p = 11.0;  // steep, of opposite sign to the centred difference
   pairs.push_back({a, c});
   return pairs;
 }
@@ -319,8 +320,7 @@ TEST_CASE("Riemann2: a linear field with exact gradients reconstructs one midpoi
   a.grad_v = b.grad_v = (b.v - a.v) / (b.x - a.x);
   const Riemann2 second{};
   const StateOf<Riemann2> sa = state_of<Riemann2>(a), sb = state_of<Riemann2>(b);
-  const hvsph::ContactSolution s =
-      second.contact<Line>(sa, sb, geometry(sa.x, a.h, sb.x, b.h));
+  const hvsph::ContactSolution s = second.contact<Line>(sa, sb, geometry(sa.x, a.h, sb.x, b.h));
   CHECK(std::abs(s.p_star - 0.5 * (a.p + b.p)) <= 1e-14);
   CHECK(std::abs(s.u_star - 0.5 * (a.v + b.v)) <= 1e-14);
   // first order adds Z(U_l - U_r)/2 = 0.2 to p* for this approaching pair
@@ -460,14 +460,22 @@ TEST_CASE("viscosity and conductivity constructors reject bad parameters") {
     }
     return std::string("<no exception>");
   };
-  CHECK(message([] { MonaghanViscosity v(-1.0, 2.0); (void)v; }).find("alpha") !=
-        std::string::npos);
-  CHECK(message([] { MonaghanViscosity v(1.0, -2.0); (void)v; }).find("beta") !=
-        std::string::npos);
-  CHECK(message([] { MonaghanViscosity v(1.0, 2.0, 0.0); (void)v; }).find("epsilon") !=
-        std::string::npos);
-  CHECK(message([] { ArtificialConductivity c(-0.1); (void)c; }).find("alpha_u") !=
-        std::string::npos);
+  CHECK(message([] {
+          MonaghanViscosity v(-1.0, 2.0);
+          (void)v;
+        }).find("alpha") != std::string::npos);
+  CHECK(message([] {
+          MonaghanViscosity v(1.0, -2.0);
+          (void)v;
+        }).find("beta") != std::string::npos);
+  CHECK(message([] {
+          MonaghanViscosity v(1.0, 2.0, 0.0);
+          (void)v;
+        }).find("epsilon") != std::string::npos);
+  CHECK(message([] {
+          ArtificialConductivity c(-0.1);
+          (void)c;
+        }).find("alpha_u") != std::string::npos);
 }
 
 TEST_CASE("PairState: a state whose 1/ρ was not set makes the rates NaN, not silently wrong") {

@@ -32,17 +32,23 @@ namespace {
 
 template <class I>
 std::string name_of() {
-  if constexpr (std::is_same_v<I, Standard<>>) return "standard";
-  else if constexpr (std::is_same_v<I, Riemann>) return "riemann";
-  else return "riemann2";
+  if constexpr (std::is_same_v<I, Standard<>>)
+    return "standard";
+  else if constexpr (std::is_same_v<I, Riemann>)
+    return "riemann";
+  else
+    return "riemann2";
 }
 
 //! The project's acceptance targets for L1(ρ) on Sod at 1000 particles.
 template <class I>
 double sod_l1_rho_target() {
-  if constexpr (std::is_same_v<I, Standard<>>) return 0.008;
-  else if constexpr (std::is_same_v<I, Riemann>) return 0.015;
-  else return 0.006;
+  if constexpr (std::is_same_v<I, Standard<>>)
+    return 0.008;
+  else if constexpr (std::is_same_v<I, Riemann>)
+    return 0.015;
+  else
+    return 0.006;
 }
 
 //! The seed's tube in mm, µs, g/cm³, GPa (km/s): 1.5, 0, 0.3 | 1.2, 0, 0.1, γ = 3.
@@ -67,8 +73,8 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("Sod, 1000 particles: L1(rho) within target, energy conserved", I,
-                   Standard<>, Riemann, Riemann2) {
+TEST_CASE_TEMPLATE("Sod, 1000 particles: L1(rho) within target, energy conserved", I, Standard<>,
+                   Riemann, Riemann2) {
   const ShockTube tube{};
   REQUIRE(tube.particles == 1000);
   const hvsph::ShockTubeResult r =
@@ -98,9 +104,9 @@ TEST_CASE_TEMPLATE("seed tube (gamma 3, 0.3 | 0.1 GPa), 1600 particles: star-sta
   const hvsph::ShockTubeResult r =
       hvsph::simulate_shock_tube(tube, I{}, ShockTube::recommended_settings());
   const hvsph::ExactRiemann::Waves w = exact.waves();
-  const double tail = tube.x0 + w.left_tail * tube.t_end;   // rarefaction tail
+  const double tail = tube.x0 + w.left_tail * tube.t_end;    // rarefaction tail
   const double shock = tube.x0 + w.right_head * tube.t_end;  // shock position
-  std::vector<std::size_t> plateau;  // indices into r (sorted by x)
+  std::vector<std::size_t> plateau;                          // indices into r (sorted by x)
   for (std::size_t k = 0; k < r.x.size(); ++k) {
     if (r.x[k] > tail && r.x[k] < shock) plateau.push_back(k);
   }
@@ -122,8 +128,7 @@ TEST_CASE_TEMPLATE("seed tube (gamma 3, 0.3 | 0.1 GPa), 1600 particles: star-sta
                        << tube.x0 + w.contact * tube.t_end << "), " << deviation.size()
                        << " particles: max |p-p*|/p* = " << worst << " at x = " << worst_x
                        << ", median = " << typical << "; L1(rho) = " << r.l1_rho
-                       << ", energy drift = " << r.energy_drift << ", " << r.wall_seconds
-                       << " s");
+                       << ", energy drift = " << r.energy_drift << ", " << r.wall_seconds << " s");
   CHECK(typical <= 0.01);
   if constexpr (std::is_same_v<I, Riemann2>) CHECK(worst <= 0.01);
   CHECK(r.energy_drift <= 1e-3);

@@ -15,8 +15,8 @@ using test_support::lattice;
 
 template <class D, class I>
 void check_conservation(int cells) {
-  hvsph::Solver<D, hvsph::CubicBSpline, I, hvsph::IdealGas> solver(
-      lattice<D>(cells, 0.2, 0.5, 7), {hvsph::IdealGas(1.4)});
+  hvsph::Solver<D, hvsph::CubicBSpline, I, hvsph::IdealGas> solver(lattice<D>(cells, 0.2, 0.5, 7),
+                                                                   {hvsph::IdealGas(1.4)});
   const auto& rates = solver.evaluate_rates();
   const auto& p = solver.particles();
   typename D::Vector momentum = D::Vector::Zero();
@@ -37,8 +37,8 @@ void check_conservation(int cells) {
 //! and see no density or energy change (zeroth-order consistency of the sums).
 template <class D, class I>
 void check_uniform_rest(int cells) {
-  hvsph::Solver<D, hvsph::CubicBSpline, I, hvsph::IdealGas> solver(
-      lattice<D>(cells, 0.0, 0.0, 1), {hvsph::IdealGas(1.4)});
+  hvsph::Solver<D, hvsph::CubicBSpline, I, hvsph::IdealGas> solver(lattice<D>(cells, 0.0, 0.0, 1),
+                                                                   {hvsph::IdealGas(1.4)});
   const auto& rates = solver.evaluate_rates();
   const auto& p = solver.particles();
   const double pressure = solver.pressure(0), scale = pressure / (p.rho[0] * (1.0 / cells));

@@ -21,7 +21,8 @@
 // Lagrangian slab pushed by p_L at its left end and p_R at its right end. The exact budgets of
 // such a slab are ΔP = (p_L - p_R) t and ΔE = (p_L u_L - p_R u_R) t (the work of the two ends);
 // the held particles' own m v and m e stay constant. The test asserts
-//   |ΔP - (p_L - p_R) t| / ((p_L + p_R) t + Σ m |v(0)|)   and   |ΔE - (p_L u_L - p_R u_R) t| / E(0),
+//   |ΔP - (p_L - p_R) t| / ((p_L + p_R) t + Σ m |v(0)|)   and   |ΔE - (p_L u_L - p_R u_R) t| /
+//   E(0),
 // sums over the whole tube. What is left is the discrete end force (the lattice sum standing for
 // p·1 across a plane) and the time integration's energy error.
 //
@@ -62,13 +63,13 @@ struct Outcome {
   bool faulted = false;
   std::string fault;  //!< what() of the exception that stopped the run
   double l1_rho = 0.0;
-  double mass_change = 0.0;      //!< |ΔM| / M
-  double momentum_error = 0.0;   //!< as in the file comment
-  double energy_error = 0.0;     //!< as in the file comment
-  double energy_drift = 0.0;     //!< |ΔE| / E(0) of the whole tube, without the end work
+  double mass_change = 0.0;     //!< |ΔM| / M
+  double momentum_error = 0.0;  //!< as in the file comment
+  double energy_error = 0.0;    //!< as in the file comment
+  double energy_drift = 0.0;    //!< |ΔE| / E(0) of the whole tube, without the end work
   double min_e = std::numeric_limits<double>::infinity();  //!< over free particles and steps
   double min_c = std::numeric_limits<double>::infinity();
-  double min_dt_ratio = 1.0;     //!< smallest stable step over the first one
+  double min_dt_ratio = 1.0;  //!< smallest stable step over the first one
   bool all_finite = true;
   std::size_t steps = 0, particles_total = 0;
   double wall_seconds = 0.0;
@@ -127,8 +128,8 @@ Outcome run(const ShockTube& tube, hvsph::Integrator integrator) {
   o.momentum_error = std::abs(after.momentum[0] - before.momentum[0] - momentum_flux) /
                      ((pl + pr) * t + abs_momentum);
   const double work = (pl * ul - pr * ur) * t;
-  o.energy_error = std::abs(after.total_energy() - before.total_energy() - work) /
-                   before.total_energy();
+  o.energy_error =
+      std::abs(after.total_energy() - before.total_energy() - work) / before.total_energy();
   o.energy_drift = hvsph::relative_change(before.total_energy(), after.total_energy());
 
   std::vector<double> x(p.size()), rho(p.size());
@@ -155,8 +156,8 @@ Outcome run_named(const std::string& name, const ShockTube& tube, hvsph::Integra
 struct Expectation {
   const char* case_name;
   const char* scheme;
-  double l1_rho;       //!< bound (1.25 × the worst measured over the interactions that run)
-  const char* fault;   //!< nullptr: runs through
+  double l1_rho;      //!< bound (1.25 × the worst measured over the interactions that run)
+  const char* fault;  //!< nullptr: runs through
   bool negative_e = false;
 };
 
@@ -268,21 +269,24 @@ void check_case(const std::string& case_name,
     const std::string name = scheme.name;
     CAPTURE(case_name);
     CAPTURE(name);
-    const auto expected = std::find_if(expectations.begin(), expectations.end(), [&](const auto& e) {
-      return case_name == e.case_name && std::string(e.scheme) == scheme.name;
-    });
+    const auto expected =
+        std::find_if(expectations.begin(), expectations.end(), [&](const auto& e) {
+          return case_name == e.case_name && std::string(e.scheme) == scheme.name;
+        });
     REQUIRE_MESSAGE(expected != expectations.end(), "(case, interaction) without an expectation");
     const Outcome o = run_named(name, tube, integrator);
     if (o.faulted) {
-      MESSAGE("| " << case_name << " | " << name << " | " << std::string(hvsph::to_string(integrator)) << " | " << tube.particles
-                   << " | FAILED | | | " << o.steps << " | " << o.wall_seconds << " | "
-                   << o.fault << " |");
+      MESSAGE("| " << case_name << " | " << name << " | "
+                   << std::string(hvsph::to_string(integrator)) << " | " << tube.particles
+                   << " | FAILED | | | " << o.steps << " | " << o.wall_seconds << " | " << o.fault
+                   << " |");
     } else {
-      MESSAGE("| " << case_name << " | " << name << " | " << std::string(hvsph::to_string(integrator)) << " | " << tube.particles << " | "
+      MESSAGE("| " << case_name << " | " << name << " | "
+                   << std::string(hvsph::to_string(integrator)) << " | " << tube.particles << " | "
                    << o.l1_rho << " | " << o.energy_error << " | " << o.momentum_error << " | "
                    << o.steps << " | " << o.wall_seconds << " | min e " << o.min_e
-                   << ", min dt/dt0 " << o.min_dt_ratio << ", |dE|/E " << o.energy_drift
-                   << ", " << o.particles_total << " particles |");
+                   << ", min dt/dt0 " << o.min_dt_ratio << ", |dE|/E " << o.energy_drift << ", "
+                   << o.particles_total << " particles |");
     }
     if (expected->fault != nullptr) {
       // A documented failure: keep the case, assert that it still fails the same way.
@@ -300,7 +304,8 @@ void check_case(const std::string& case_name,
     }
     CHECK(o.mass_change <= 1e-14);
     CHECK(o.momentum_error <= settings.momentum_bound);
-    const bool own_bound = integrator == hvsph::Integrator::leapfrog && settings.leapfrog_energy_bound > 0.0;
+    const bool own_bound =
+        integrator == hvsph::Integrator::leapfrog && settings.leapfrog_energy_bound > 0.0;
     CHECK(o.energy_error <= (own_bound ? settings.leapfrog_energy_bound : settings.energy_bound));
     CHECK(o.l1_rho <= expected->l1_rho);
   }

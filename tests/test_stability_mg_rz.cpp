@@ -310,7 +310,8 @@ TEST_CASE("mg RZ: a projectile with a row of particles on the axis") {
   const auto near_axis = run_all("on-axis r = 1e-6 Δ", on_axis(1e-6 * 0.2), nothing);
   for (const char* name : interactions) {
     check_run(near_axis, name, none, "Solver: step");
-    CHECK(near_axis.at(name).o.steps > 120);  // it failed within 100 steps before pair_mass was regularised
+    CHECK(near_axis.at(name).o.steps >
+          120);  // it failed within 100 steps before pair_mass was regularised
   }
   if (std::getenv("HVSPH_AXIS_PROBE") != nullptr) {  // the scan of the comment above
     for (const double f : {0.01, 0.05, 0.1, 0.2, 0.3, 0.4}) {

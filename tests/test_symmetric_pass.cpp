@@ -101,8 +101,8 @@ void check_against_gather(int cells) {
 }
 
 template <class D>
-typename D::Vector total_momentum_rate(const hvsph::Particles<D>& p,
-                                       const hvsph::Rates<D>& rates, double& scale) {
+typename D::Vector total_momentum_rate(const hvsph::Particles<D>& p, const hvsph::Rates<D>& rates,
+                                       double& scale) {
   typename D::Vector total = D::Vector::Zero();
   scale = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {

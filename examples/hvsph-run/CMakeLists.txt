@@ -58,7 +58,7 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
     "syntax@syntax.json:4:13: JSON syntax error: parse error at line 4, column 13"
     "missing@missing.json: cannot open the scene file"
     "overlap@bodies: add_body (Plate|must be outside the body (bodies must not overlap)"
-    "integrator@solver.integrator: must be one of ssp_rk2, leapfrog, got rk4")
+    "integrator@solver.integrator: must be one of ssp_rk2, leapfrog, ssp_rk3, got rk4")
   foreach(entry IN LISTS hvsph_run_bad)
     string(FIND "${entry}" "@" at)
     string(SUBSTRING "${entry}" 0 ${at} name)

@@ -43,13 +43,15 @@ inline hvsph::SolverSettings settings_of(const Scene& s) {
 //! --coarsen F: every spacing times F (and Sedov's deposit radius; a shock tube: its particle
 //! count over F, at least 20). --end-time T: the end time; times given as {"count": N} are
 //! spread over the new end time, listed times beyond T are dropped (T is always an output time).
-inline void apply_overrides(Scene& s, std::optional<double> coarsen, std::optional<double> end_time) {
+inline void apply_overrides(Scene& s, std::optional<double> coarsen,
+                            std::optional<double> end_time) {
   if (coarsen) {
     for (BodySpec& b : s.bodies) b.spacing *= *coarsen;
     if (s.setup) {
       s.setup->spacing *= *coarsen;
       s.setup->deposit_radius *= *coarsen;
-      s.setup->particles = std::max(20, static_cast<int>(std::lround(s.setup->particles / *coarsen)));
+      s.setup->particles =
+          std::max(20, static_cast<int>(std::lround(s.setup->particles / *coarsen)));
     }
   }
   if (end_time) {
@@ -185,8 +187,7 @@ inline void check_buildable(const Scene& s) {
     }
     with_shape(b, [&](const auto& shape) {
       check(where, [&] {
-        hvsph::Body<std::decay_t<decltype(shape)>>{shape, 0.0, b.density, b.velocity, b.energy,
-                                                   0}
+        hvsph::Body<std::decay_t<decltype(shape)>>{shape, 0.0, b.density, b.velocity, b.energy, 0}
             .validate(b.spacing);
       });
     });
@@ -263,9 +264,9 @@ hvsph::Particles<D> build_particles(const Scene& s) {
       }
     } else {
       with_shape(b, [&](const auto& shape) {
-        hvsph::add_body(p, hvsph::Body<std::decay_t<decltype(shape)>>{shape, z, b.density,
-                                                                      b.velocity, b.energy,
-                                                                      material},
+        hvsph::add_body(p,
+                        hvsph::Body<std::decay_t<decltype(shape)>>{shape, z, b.density, b.velocity,
+                                                                   b.energy, material},
                         b.spacing);
       });
     }

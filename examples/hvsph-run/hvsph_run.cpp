@@ -41,8 +41,9 @@ void check_bodies(const runner::Scene& s) {
       for (std::size_t i = 0; i < j; ++i) {
         const runner::BodySpec &a = s.bodies[i], &b = s.bodies[j];
         if (std::max(*a.z, *b.z) < std::min(*a.z + a.length, *b.z + b.length)) {
-          issues.push_back({"bodies[" + std::to_string(j) + "]",
-                            "overlaps bodies[" + std::to_string(i) + "] (bodies must not overlap)"});
+          issues.push_back(
+              {"bodies[" + std::to_string(j) + "]",
+               "overlaps bodies[" + std::to_string(i) + "] (bodies must not overlap)"});
         }
       }
     }
@@ -123,9 +124,8 @@ int main(int argc, char** argv) {
     runner::check_buildable(scene);
     check_bodies(scene);
     scheme = &runner::scheme_for(scene);
-    options.output_dir = output_dir.empty()
-                             ? std::filesystem::path(scene_file).stem()
-                             : std::filesystem::path(output_dir);
+    options.output_dir = output_dir.empty() ? std::filesystem::path(scene_file).stem()
+                                            : std::filesystem::path(output_dir);
     if (!restart.empty()) {
       std::filesystem::path sidecar = restart;
       sidecar += ".json";
@@ -163,7 +163,8 @@ int main(int argc, char** argv) {
     std::cerr << "hvsph-run: the run stopped: " << e.what() << "\n";
     try {
       if (!hvsph_examples::write_last_good<hvsph::Line>(e, options.output_dir, "hvsph-run") &&
-          !hvsph_examples::write_last_good<hvsph::Axisymmetric>(e, options.output_dir, "hvsph-run") &&
+          !hvsph_examples::write_last_good<hvsph::Axisymmetric>(e, options.output_dir,
+                                                                "hvsph-run") &&
           !hvsph_examples::write_last_good<hvsph::Space>(e, options.output_dir, "hvsph-run")) {
         std::cerr << "hvsph-run: no last good state to write\n";
       }

@@ -152,9 +152,8 @@ class Reader {
     return v->get<bool>();
   }
   //! object[key] as one of `choices`.
-  std::string choice(const Json& o, const std::string& where, const std::string& key,
-                     bool required, const std::string& fallback,
-                     const std::vector<std::string>& choices) {
+  std::string choice(const Json& o, const std::string& where, const std::string& key, bool required,
+                     const std::string& fallback, const std::vector<std::string>& choices) {
     const Json* v = find(o, where, key, required);
     if (v == nullptr) return fallback;
     if (!v->is_string() ||
@@ -185,8 +184,8 @@ class Reader {
     for (std::size_t k = 0; k < v->size(); ++k) {
       const Json& t = (*v)[k];
       if (!t.is_number() || !(t.get<double>() > 0.0) || !(t.get<double>() <= end)) {
-        fail(index(at, k), "must be a time in (0, end_time " + number_text(end) + "], got " +
-                               t.dump());
+        fail(index(at, k),
+             "must be a time in (0, end_time " + number_text(end) + "], got " + t.dump());
         continue;
       }
       out.push_back(t.get<double>());
@@ -197,8 +196,7 @@ class Reader {
   }
 
  private:
-  const Json* find(const Json& o, const std::string& where, const std::string& key,
-                   bool required) {
+  const Json* find(const Json& o, const std::string& where, const std::string& key, bool required) {
     const auto it = o.find(key);
     if (it == o.end()) {
       if (required) fail(path(where, key), "required key is missing");
@@ -264,16 +262,18 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
     if (const std::size_t close = what.find("] "); close != std::string::npos) {
       what = what.substr(close + 2);
     }
-    throw SceneError(std::vector<Issue>{{file.string() + ":" + std::to_string(line) + ":" + std::to_string(column),
-                       "JSON syntax error: " + what}});
+    throw SceneError(std::vector<Issue>{
+        {file.string() + ":" + std::to_string(line) + ":" + std::to_string(column),
+         "JSON syntax error: " + what}});
   }
   detail::Reader r;
   Scene s;
   s.file = file;
-  if (!doc.is_object()) throw SceneError(std::vector<Issue>{{"", "the scene must be a JSON object"}});
-  r.only_keys(doc, "", {"description", "dimension", "kernel", "interaction", "solver", "materials",
-                        "bodies", "setup", "impact", "boundaries", "end_time", "output",
-                        "checkpoints"});
+  if (!doc.is_object())
+    throw SceneError(std::vector<Issue>{{"", "the scene must be a JSON object"}});
+  r.only_keys(doc, "",
+              {"description", "dimension", "kernel", "interaction", "solver", "materials", "bodies",
+               "setup", "impact", "boundaries", "end_time", "output", "checkpoints"});
   if (const auto d = doc.find("description"); d != doc.end() && !d->is_string()) {
     r.fail("description", "must be a string, got " + d->dump());
   }
@@ -302,9 +302,9 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
       implied = "contact_pressure";
     }
     if (implied != nullptr && i->contains(implied)) {
-      r.fail(std::string("interaction.") + implied,
-             "the scheme " + name + " sets it (leave it out, or name the scheme " + in.scheme +
-                 ")");
+      r.fail(
+          std::string("interaction.") + implied,
+          "the scheme " + name + " sets it (leave it out, or name the scheme " + in.scheme + ")");
     }
     const bool standard = in.scheme == "standard";
     for (const char* key : {"viscosity", "heat_flux"}) {
@@ -314,7 +314,8 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
       }
     }
     if (standard && i->contains("contact_pressure")) {
-      r.fail("interaction.contact_pressure", "only the riemann schemes have it (scheme is standard)");
+      r.fail("interaction.contact_pressure",
+             "only the riemann schemes have it (scheme is standard)");
     }
     if (const Json* v = r.object(*i, "interaction", "viscosity", false); v && standard) {
       r.only_keys(*v, "interaction.viscosity", {"alpha", "beta"});
@@ -338,17 +339,18 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
   }
 
   if (const Json* o = r.object(doc, "", "solver", false)) {
-    r.only_keys(*o, "solver",
-                {"courant", "acceleration", "eta", "min_dt_fraction", "reorder_every", "integrator"});
+    r.only_keys(
+        *o, "solver",
+        {"courant", "acceleration", "eta", "min_dt_fraction", "reorder_every", "integrator"});
     s.courant = r.positive(*o, "solver", "courant", false, s.courant);
     s.acceleration = r.positive(*o, "solver", "acceleration", false, s.acceleration);
     s.eta = r.positive(*o, "solver", "eta", false, s.eta);
     s.min_dt_fraction = r.number(*o, "solver", "min_dt_fraction", false, s.min_dt_fraction,
                                  "> 0 and < 1", [](double x) { return x > 0.0 && x < 1.0; });
     s.reorder_every = r.integer(*o, "solver", "reorder_every", false, s.reorder_every, 1);
-    s.integrator = hvsph::integrator_named(
-        r.choice(*o, "solver", "integrator", false, hvsph::to_string(s.integrator),
-                 {"ssp_rk2", "leapfrog"}));
+    s.integrator = hvsph::integrator_named(r.choice(*o, "solver", "integrator", false,
+                                                    hvsph::to_string(s.integrator),
+                                                    {"ssp_rk2", "leapfrog", "ssp_rk3"}));
   }
 
   // Materials: by library name, or explicit EOS parameters.
@@ -396,9 +398,8 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
       } else {
         r.fail(at, "must be a library name or an object, got " + m.dump());
       }
-      if (!spec.name.empty() &&
-          std::find(material_names.begin(), material_names.end(), spec.name) !=
-              material_names.end()) {
+      if (!spec.name.empty() && std::find(material_names.begin(), material_names.end(),
+                                          spec.name) != material_names.end()) {
         r.fail(at, "material '" + spec.name + "' is listed twice");
       }
       material_names.push_back(spec.name);
@@ -420,7 +421,8 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
       return 0;
     }
     if (v->is_string()) {
-      const auto it = std::find(material_names.begin(), material_names.end(), v->get<std::string>());
+      const auto it =
+          std::find(material_names.begin(), material_names.end(), v->get<std::string>());
       if (it != material_names.end()) return static_cast<std::size_t>(it - material_names.begin());
     }
     r.fail(at, "must name a material of \"materials\" (" + detail::join(material_names) +
@@ -453,8 +455,8 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
       }
       BodySpec body;
       body.shape = r.choice(b, at, "shape", true, "", shapes);
-      std::vector<std::string> keys{"name", "shape", "z", "velocity", "material", "spacing",
-                                    "density", "energy", "pressure", "held"};
+      std::vector<std::string> keys{"name",    "shape",   "z",      "velocity", "material",
+                                    "spacing", "density", "energy", "pressure", "held"};
       if (body.shape == "sphere") {
         keys.push_back("diameter");
         body.diameter = r.positive(b, at, "diameter", true);
@@ -519,7 +521,8 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
         return;
       }
       for (std::size_t k = 0; k < s.bodies.size(); ++k) {
-        if (v->is_string() && !s.bodies[k].name.empty() && s.bodies[k].name == v->get<std::string>()) {
+        if (v->is_string() && !s.bodies[k].name.empty() &&
+            s.bodies[k].name == v->get<std::string>()) {
           out = k;
           return;
         }
@@ -541,8 +544,9 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
     if (impact.projectile < s.bodies.size() && impact.target < s.bodies.size()) {
       const BodySpec& p = s.bodies[impact.projectile];
       const BodySpec& t = s.bodies[impact.target];
-      if (p.z) r.fail(detail::Reader::index("bodies", impact.projectile) + ".z",
-                      "the projectile is placed by \"impact\" (leave z out)");
+      if (p.z)
+        r.fail(detail::Reader::index("bodies", impact.projectile) + ".z",
+               "the projectile is placed by \"impact\" (leave z out)");
       if (!(p.velocity > 0.0)) {
         r.fail(detail::Reader::index("bodies", impact.projectile) + ".velocity",
                "must be > 0 (toward the target, +z), got " + detail::number_text(p.velocity));
@@ -582,9 +586,11 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
     const std::string at = "setup";
     setup.type = r.choice(*u, at, "type", true, "", {"shock-tube", "sedov", "noh"});
     if (setup.type == "shock-tube") {
-      r.only_keys(*u, at, {"type", "left", "right", "x0", "domain", "particles", "pressure_ramp",
-                           "held_layers"});
-      if (s.dimension != "1d") r.fail("setup.type", "shock-tube is a 1d set-up (dimension is " + s.dimension + ")");
+      r.only_keys(
+          *u, at,
+          {"type", "left", "right", "x0", "domain", "particles", "pressure_ramp", "held_layers"});
+      if (s.dimension != "1d")
+        r.fail("setup.type", "shock-tube is a 1d set-up (dimension is " + s.dimension + ")");
       for (auto [key, side] : {std::pair{"left", &setup.left}, std::pair{"right", &setup.right}}) {
         const std::string where = detail::Reader::path(at, key);
         if (const Json* o = r.object(*u, at, key, true)) {
@@ -602,16 +608,17 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
       if (domain == u->end() || !domain->is_array() || domain->size() != 2 ||
           !(*domain)[0].is_number() || !(*domain)[1].is_number() ||
           !((*domain)[0].get<double>() < (*domain)[1].get<double>())) {
-        r.fail("setup.domain", domain == u->end() ? "required key is missing"
-                                                  : "must be [A, B] with A < B, got " + domain->dump());
+        r.fail("setup.domain", domain == u->end()
+                                   ? "required key is missing"
+                                   : "must be [A, B] with A < B, got " + domain->dump());
       } else {
         setup.domain_lo = (*domain)[0].get<double>();
         setup.domain_hi = (*domain)[1].get<double>();
         const double lo = setup.domain_lo, hi = setup.domain_hi;
-        setup.x0 = r.number(*u, at, "x0", true, 0.5 * (lo + hi),
-                            "inside the domain (" + detail::number_text(lo) + ", " +
-                                detail::number_text(hi) + ")",
-                            [&](double x) { return x > lo && x < hi; });
+        setup.x0 = r.number(
+            *u, at, "x0", true, 0.5 * (lo + hi),
+            "inside the domain (" + detail::number_text(lo) + ", " + detail::number_text(hi) + ")",
+            [&](double x) { return x > lo && x < hi; });
       }
       setup.particles = r.integer(*u, at, "particles", true, 20, 20);
       setup.pressure_ramp = r.non_negative(*u, at, "pressure_ramp", false, 0.75);

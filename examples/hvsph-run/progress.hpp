@@ -33,8 +33,12 @@ class Progress {
 
   //! A report of a run from scene time `t_start` to `t_end`; `quiet` silences it.
   Progress(bool quiet, double t_start, double t_end)
-      : quiet_(quiet), terminal_(isatty(fileno(stderr)) != 0), t_start_(t_start), t_end_(t_end),
-        start_(Clock::now()), last_(start_) {}
+      : quiet_(quiet),
+        terminal_(isatty(fileno(stderr)) != 0),
+        t_start_(t_start),
+        t_end_(t_end),
+        start_(Clock::now()),
+        last_(start_) {}
 
   //! After a step: scene time t, steps taken, last time step dt.
   void update(double t, std::size_t steps, double dt) {
@@ -64,12 +68,14 @@ class Progress {
  private:
   void print(double t, std::size_t steps, double dt, Clock::time_point now) {
     const double wall = std::chrono::duration<double>(now - start_).count();
-    const double done = t_end_ > t_start_ ? std::clamp((t - t_start_) / (t_end_ - t_start_), 0.0, 1.0) : 1.0;
+    const double done =
+        t_end_ > t_start_ ? std::clamp((t - t_start_) / (t_end_ - t_start_), 0.0, 1.0) : 1.0;
     const double rate = wall > 0.0 ? static_cast<double>(steps - first_step_) / wall : 0.0;
     const std::string left = done > 0.0 ? duration_text(wall * (1.0 - done) / done) : "?";
     char line[256];
-    std::snprintf(line, sizeof line, "t = %-10.4g of %.4g  step %zu  dt %.3g  %.0f steps/s  %s left",
-                  t, t_end_, steps, dt, rate, left.c_str());
+    std::snprintf(line, sizeof line,
+                  "t = %-10.4g of %.4g  step %zu  dt %.3g  %.0f steps/s  %s left", t, t_end_, steps,
+                  dt, rate, left.c_str());
     if (terminal_) {
       constexpr int width = 30;
       const int filled = static_cast<int>(done * width + 0.5);

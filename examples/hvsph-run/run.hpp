@@ -70,10 +70,12 @@ inline Json number_json(double v) { return std::isfinite(v) ? Json(v) : Json(nul
 
 template <class D>
 Json budget_json(const hvsph::Budget<D>& before, const hvsph::Budget<D>& after) {
-  return {{"mass", {{"initial", before.mass}, {"final", after.mass},
-                    {"relative_error", number_json(hvsph::relative_change(before.mass, after.mass))}}},
-          {"momentum", {{"initial", vector_json(before.momentum)},
-                        {"final", vector_json(after.momentum)}}},
+  return {{"mass",
+           {{"initial", before.mass},
+            {"final", after.mass},
+            {"relative_error", number_json(hvsph::relative_change(before.mass, after.mass))}}},
+          {"momentum",
+           {{"initial", vector_json(before.momentum)}, {"final", vector_json(after.momentum)}}},
           {"total_energy",
            {{"initial", before.total_energy()},
             {"final", after.total_energy()},
@@ -92,7 +94,8 @@ inline void write_json(const fs::path& file, const Json& doc) {
 
 //! The CSV of the scene's fields, one particle a line in creation (id) order.
 template <class D, class SolverT>
-void write_csv(const fs::path& file, const SolverT& solver, const std::vector<std::string>& fields) {
+void write_csv(const fs::path& file, const SolverT& solver,
+               const std::vector<std::string>& fields) {
   const hvsph::Particles<D>& p = solver.particles();
   std::vector<std::size_t> by_id(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
@@ -256,7 +259,9 @@ int run_scene(const Scene& s, const RunOptions& o) {
     Json state;
     {
       std::ifstream in(sidecar);
-      if (!in) throw UsageError("--restart: cannot open '" + sidecar.string() + "' (the runner state beside the checkpoint)");
+      if (!in)
+        throw UsageError("--restart: cannot open '" + sidecar.string() +
+                         "' (the runner state beside the checkpoint)");
       try {
         state = Json::parse(in);
       } catch (const Json::exception& e) {
@@ -314,7 +319,8 @@ int run_scene(const Scene& s, const RunOptions& o) {
       hvsph::write_vtu(file, p, pressure);
       series.add(t, file);
     }
-    if (s.csv) detail::write_csv<D>(dir / detail::numbered("snapshot", k, "csv"), *solver, s.fields);
+    if (s.csv)
+      detail::write_csv<D>(dir / detail::numbered("snapshot", k, "csv"), *solver, s.fields);
   };
   // Outputs of an earlier run (restart): listed in the series where their files are in `dir`.
   for (std::size_t k = 0; k < s.output_times.size() + 1 && o.restart; ++k) {
@@ -336,8 +342,8 @@ int run_scene(const Scene& s, const RunOptions& o) {
     if (t <= restart_time) continue;
     solver->run_until(origin + t, on_step);
     if (std::find(sample_times.begin(), sample_times.end(), t) != sample_times.end()) {
-      samples.push_back(hvsph::cloud_points(solver->particles(), t, plate_rear,
-                                            projectile_material, definition));
+      samples.push_back(
+          hvsph::cloud_points(solver->particles(), t, plate_rear, projectile_material, definition));
     }
     if (const int k = detail::index_of(s.output_times, t); k >= 0) {
       write_output(k + 1, t);
@@ -350,11 +356,16 @@ int run_scene(const Scene& s, const RunOptions& o) {
     if (const int k = detail::index_of(s.checkpoint_times, t); k >= 0) {
       const fs::path file = dir / detail::numbered("checkpoint", k, "ckp");
       hvsph::write_checkpoint(file, *solver, o.overwrite);
-      Json state{{"scheme", o.scheme}, {"time", t}, {"scene", fs::absolute(s.file).string()},
+      Json state{{"scheme", o.scheme},
+                 {"time", t},
+                 {"scene", fs::absolute(s.file).string()},
                  {"samples", Json::array()}};
       for (const hvsph::CloudPoints& c : samples) {
-        state["samples"].push_back({{"time", c.time}, {"front", c.front}, {"centre", c.centre},
-                                    {"rear", c.rear}, {"projectile_centre", c.projectile_centre},
+        state["samples"].push_back({{"time", c.time},
+                                    {"front", c.front},
+                                    {"centre", c.centre},
+                                    {"rear", c.rear},
+                                    {"projectile_centre", c.projectile_centre},
                                     {"debris_centre", c.debris_centre},
                                     {"projectile_velocity", c.projectile_velocity},
                                     {"debris_velocity", c.debris_velocity},
@@ -398,8 +409,9 @@ int run_scene(const Scene& s, const RunOptions& o) {
         {"shot_line_tube_radius", definition.tube_radius},
         {"samples", samples.size()},
         {"fit_from", fit_from},
-        {"definitions", "as summary.json of examples/debris_cloud.cpp (docs/validation.md, "
-                        "Characteristic points)"}};
+        {"definitions",
+         "as summary.json of examples/debris_cloud.cpp (docs/validation.md, "
+         "Characteristic points)"}};
   }
   if constexpr (std::is_same_v<D, hvsph::Line>) {
     if (s.setup && s.setup->type == "shock-tube") {
@@ -417,8 +429,8 @@ int run_scene(const Scene& s, const RunOptions& o) {
       std::ofstream out = hvsph::detail::open_output(file, "hvsph-run");
       out << "x,rho,u,p,e,rho_exact,u_exact,p_exact\n";
       for (std::size_t i = 0; i < r.x.size(); ++i) {
-        for (const double v : {r.x[i], r.rho[i], r.u[i], r.p[i], r.e[i], r.rho_exact[i],
-                               r.u_exact[i]}) {
+        for (const double v :
+             {r.x[i], r.rho[i], r.u[i], r.p[i], r.e[i], r.rho_exact[i], r.u_exact[i]}) {
           out << example::number(v) << ',';
         }
         out << example::number(r.p_exact[i]) << '\n';

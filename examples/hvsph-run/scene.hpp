@@ -19,7 +19,6 @@
 #include <utility>
 #include <vector>
 
-
 namespace runner {
 
 //! One problem of a scene file: where (a JSON path such as "bodies[0].radius") and what.
@@ -88,9 +87,9 @@ struct SetupSpec {
   // sedov and noh
   std::size_t material = 0;
   double density = 1.0, energy = 0.0, spacing = 0.0, extent = 0.0;
-  double blast_energy = 1.0, deposit_radius = 0.0;   // sedov
-  double speed = 1.0, axial_length = 1.6;            // noh
-  int held_end_layers = 0;                           // noh (rz)
+  double blast_energy = 1.0, deposit_radius = 0.0;  // sedov
+  double speed = 1.0, axial_length = 1.6;           // noh
+  int held_end_layers = 0;                          // noh (rz)
 };
 
 //! The pair interaction and its parameters. `scheme` is the base scheme; a name of the library
@@ -126,7 +125,7 @@ struct Scene {
   double end_time = 0.0;
   std::vector<double> output_times;  //!< sorted, in (0, end_time]
   std::optional<int> output_count;   //!< output times given as {"count": N}
-  std::vector<std::string> fields{"x", "velocity", "density", "pressure", "internal_energy",
+  std::vector<std::string> fields{"x",        "velocity", "density", "pressure", "internal_energy",
                                   "material", "id"};
   bool vtu = true, csv = false;
   std::vector<double> checkpoint_times;
@@ -157,9 +156,9 @@ inline std::vector<double> evenly_spaced(double end, int n) {
 
 //! The CSV/field names a scene may ask for.
 inline const std::vector<std::string>& known_fields() {
-  static const std::vector<std::string> names{"x",        "velocity",        "density",
-                                              "pressure", "internal_energy", "material",
-                                              "id",       "mass",            "smoothing_length"};
+  static const std::vector<std::string> names{
+      "x",        "velocity", "density", "pressure",        "internal_energy",
+      "material", "id",       "mass",    "smoothing_length"};
   return names;
 }
 

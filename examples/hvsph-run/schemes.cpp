@@ -4,8 +4,8 @@
 namespace runner {
 
 const std::vector<Scheme>& schemes() {
-#define HVSPH_RUNNER_ENTRY(D, I, E, dimension, eos)                                       \
-  Scheme{dimension, hvsph::interaction_name<I>(), eos,                                    \
+#define HVSPH_RUNNER_ENTRY(D, I, E, dimension, eos)    \
+  Scheme{dimension, hvsph::interaction_name<I>(), eos, \
          "Solver<" #D ", CubicBSpline, " #I ", " #E ">", &run_scene<D, I, E>},
   static const std::vector<Scheme> table{HVSPH_RUNNER_SCHEMES_1D(HVSPH_RUNNER_ENTRY)
                                              HVSPH_RUNNER_SCHEMES_RZ(HVSPH_RUNNER_ENTRY)
@@ -21,9 +21,9 @@ const Scheme& scheme_for(const Scene& s) {
   }
   std::string known;
   for (const Scheme& c : schemes()) known += "\n  " + c.name();
-  throw SceneError(std::vector<Issue>{{"interaction", "the combination " + s.dimension + " " + variant + " " +
-                                        s.eos() + " is not compiled into hvsph-run, which has:" +
-                                        known}});
+  throw SceneError(std::vector<Issue>{
+      {"interaction", "the combination " + s.dimension + " " + variant + " " + s.eos() +
+                          " is not compiled into hvsph-run, which has:" + known}});
 }
 
 }  // namespace runner

@@ -9,10 +9,10 @@ namespace hvsph {
 
 //! A geometry: `D::dims` (int), `D::Vector` (Eigen fixed-size column), `D::has_geometric_sources`,
 //! `D::has_axis`, `D::kernel_mass(m, x)` (mass in the kernel sums) and `D::volume(m, rho, x)`.
-//! A geometry with sources (RZ) also has `D::pair_mass(m_j, x_i, h_i, x_j, h_j)`, the mass of j in i's pair
-//! sums, a per-particle accumulator `D::HoopSum` filled by `D::add_to_hoop_sum(...)` over the pairs,
-//! and `D::add_geometric_sources(state, h, hoop_sum, rate)`, which the solver calls once per
-//! particle after its pair sums; one with an axis has `D::radial` (the index of r) and
+//! A geometry with sources (RZ) also has `D::pair_mass(m_j, x_i, h_i, x_j, h_j)`, the mass of j in
+//! i's pair sums, a per-particle accumulator `D::HoopSum` filled by `D::add_to_hoop_sum(...)` over
+//! the pairs, and `D::add_geometric_sources(state, h, hoop_sum, rate)`, which the solver calls once
+//! per particle after its pair sums; one with an axis has `D::radial` (the index of r) and
 //! `D::mirror(x)`, the reflection in the axis.
 template <class D>
 concept Dimension = requires(double m, const typename D::Vector& x) {
@@ -51,22 +51,23 @@ concept EquationOfState = requires(const E& eos, double rho, double e) {
 
 //! A range of neighbour indices: a std::span, or a list decoded as it is iterated.
 template <class R>
-concept NeighbourRange =
-    std::ranges::input_range<R> && std::convertible_to<std::ranges::range_reference_t<R>, std::uint32_t>;
+concept NeighbourRange = std::ranges::input_range<R> &&
+    std::convertible_to<std::ranges::range_reference_t<R>, std::uint32_t>;
 
 //! A neighbour search: `build(x, h, support)` finds every pair closer than support·max(h_i, h_j);
-//! `neighbours(i)` lists the j of particle i (never i itself), a NeighbourRange; `cell_order()` is a permutation
-//! that puts particles in memory order of the search (identity if it has none); `pair_count()`
-//! the number of directed pairs found. Optional: `build_pairs_once(x, h, support)`, the same
-//! pairs each listed once (`pair_count()` then counts pairs), for the solver's symmetric pass.
+//! `neighbours(i)` lists the j of particle i (never i itself), a NeighbourRange; `cell_order()` is
+//! a permutation that puts particles in memory order of the search (identity if it has none);
+//! `pair_count()` the number of directed pairs found. Optional: `build_pairs_once(x, h, support)`,
+//! the same pairs each listed once (`pair_count()` then counts pairs), for the solver's symmetric
+//! pass.
 template <class S, class D>
-concept NeighbourSearch =
-    Dimension<D> && requires(S s, const S& cs, const std::vector<typename D::Vector>& x,
-                             const std::vector<double>& h, double support, std::size_t i) {
-      s.build(x, h, support);
-      { cs.neighbours(i) } -> NeighbourRange;
-      { cs.cell_order() } -> std::convertible_to<std::span<const std::uint32_t>>;
-      { cs.pair_count() } -> std::convertible_to<std::size_t>;
-    };
+concept NeighbourSearch = Dimension<D> &&
+    requires(S s, const S& cs, const std::vector<typename D::Vector>& x,
+             const std::vector<double>& h, double support, std::size_t i) {
+  s.build(x, h, support);
+  { cs.neighbours(i) } -> NeighbourRange;
+  { cs.cell_order() } -> std::convertible_to<std::span<const std::uint32_t>>;
+  { cs.pair_count() } -> std::convertible_to<std::size_t>;
+};
 
 }  // namespace hvsph

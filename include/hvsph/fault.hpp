@@ -25,14 +25,14 @@ struct LastGoodState {
 
 //! Where and why a run stopped.
 struct FaultDetails {
-  std::size_t step = 0;   //!< the failing step, counted from 1 (= steps completed before it + 1)
-  double time = 0.0;      //!< time when the fault was found: the end of the failing step for a
-                          //!< bad field, its start for a bad time step
-  std::uint32_t particle = 0;     //!< creation id of the offending particle
-  std::vector<double> position;   //!< its position (D::dims coordinates)
-  std::string field;  //!< x, v, rho or e; for a time-step fault dt, p, c, v_sig or |dv/dt|
-  double value = 0.0;             //!< the offending value (first bad component of a vector)
-  std::string reason;             //!< what limited the last time steps (limit and particle)
+  std::size_t step = 0;  //!< the failing step, counted from 1 (= steps completed before it + 1)
+  double time = 0.0;     //!< time when the fault was found: the end of the failing step for a
+                         //!< bad field, its start for a bad time step
+  std::uint32_t particle = 0;    //!< creation id of the offending particle
+  std::vector<double> position;  //!< its position (D::dims coordinates)
+  std::string field;   //!< x, v, rho or e; for a time-step fault dt, p, c, v_sig or |dv/dt|
+  double value = 0.0;  //!< the offending value (first bad component of a vector)
+  std::string reason;  //!< what limited the last time steps (limit and particle)
 };
 
 //! A run that went wrong: a non-finite field, a non-positive density, a time step that is not

@@ -22,7 +22,8 @@ concept FieldTag = requires {
   typename T::value_type;
   { T::name } -> std::convertible_to<const char*>;
   { T::initial() } -> std::convertible_to<typename T::value_type>;
-} && std::is_trivially_copyable_v<typename T::value_type>;
+}
+&&std::is_trivially_copyable_v<typename T::value_type>;
 
 //! The fields a policy declares.
 template <FieldTag... T>
@@ -48,22 +49,21 @@ struct ExtraFields {
   //! f(name, array) for each field, in the order declared.
   template <class F>
   void for_each_field(F&& f) {
-    [&]<std::size_t... k>(std::index_sequence<k...>) {
-      (f(T::name, std::get<k>(arrays)), ...);
-    }(std::index_sequence_for<T...>{});
+    [&]<std::size_t... k>(std::index_sequence<k...>) { (f(T::name, std::get<k>(arrays)), ...); }
+    (std::index_sequence_for<T...>{});
   }
   template <class F>
   void for_each_field(F&& f) const {
-    [&]<std::size_t... k>(std::index_sequence<k...>) {
-      (f(T::name, std::get<k>(arrays)), ...);
-    }(std::index_sequence_for<T...>{});
+    [&]<std::size_t... k>(std::index_sequence<k...>) { (f(T::name, std::get<k>(arrays)), ...); }
+    (std::index_sequence_for<T...>{});
   }
 
   //! n particles at each field's initial value.
   void assign(std::size_t n) {
     [&]<std::size_t... k>(std::index_sequence<k...>) {
       (std::get<k>(arrays).assign(n, T::initial()), ...);
-    }(std::index_sequence_for<T...>{});
+    }
+    (std::index_sequence_for<T...>{});
   }
 
  private:
@@ -130,7 +130,7 @@ struct DeclaredFields {
   using type = FieldList<>;
 };
 template <class P>
-  requires requires { typename P::fields; }
+requires requires { typename P::fields; }
 struct DeclaredFields<P> {
   using type = typename P::fields;
 };

@@ -52,3 +52,4 @@
 #include "hvsph/boundary/reflecting_wall.hpp"
 #include "hvsph/effects/effect.hpp"
 #include "hvsph/effects/constant_acceleration.hpp"
+#include "hvsph/fields.hpp"

@@ -36,15 +36,15 @@ template <Dimension D>
 struct Particles {
   using Vector = typename D::Vector;
 
-  std::vector<Vector> x;              //!< position
-  std::vector<Vector> v;              //!< velocity
-  std::vector<double> m;              //!< mass (per unit area in 1D, of the ring in RZ)
-  std::vector<double> rho;            //!< density
-  std::vector<double> e;              //!< specific internal energy
-  std::vector<double> h;              //!< smoothing length
+  std::vector<Vector> x;                //!< position
+  std::vector<Vector> v;                //!< velocity
+  std::vector<double> m;                //!< mass (per unit area in 1D, of the ring in RZ)
+  std::vector<double> rho;              //!< density
+  std::vector<double> e;                //!< specific internal energy
+  std::vector<double> h;                //!< smoothing length
   std::vector<std::uint16_t> material;  //!< index into the solver's material table
-  std::vector<std::uint8_t> held;     //!< 1: a boundary particle, held at its initial ρ, e, v
-  std::vector<std::uint32_t> id;      //!< creation index
+  std::vector<std::uint8_t> held;       //!< 1: a boundary particle, held at its initial ρ, e, v
+  std::vector<std::uint32_t> id;        //!< creation index
 
   std::size_t size() const { return x.size(); }
 

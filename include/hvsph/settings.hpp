@@ -31,9 +31,9 @@ struct SolverSettings {
     detail::require_positive("SolverSettings", "acceleration", acceleration);
     detail::require_positive("SolverSettings", "eta", eta);
     detail::require(reorder_every >= 1, "SolverSettings", "reorder_every", ">= 1", reorder_every);
-    detail::require(std::isfinite(min_dt_fraction) && min_dt_fraction > 0.0 &&
-                        min_dt_fraction < 1.0,
-                    "SolverSettings", "min_dt_fraction", "> 0 and < 1", min_dt_fraction);
+    detail::require(
+        std::isfinite(min_dt_fraction) && min_dt_fraction > 0.0 && min_dt_fraction < 1.0,
+        "SolverSettings", "min_dt_fraction", "> 0 and < 1", min_dt_fraction);
     detail::require(integrator == Integrator::ssp_rk2 || integrator == Integrator::leapfrog ||
                         integrator == Integrator::ssp_rk3,
                     "SolverSettings", "integrator", "ssp_rk2 (0), leapfrog (1) or ssp_rk3 (2)",

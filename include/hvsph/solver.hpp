@@ -39,7 +39,7 @@ namespace hvsph {
 //! advances the state, asking the RateEvaluator (the spatial operator) for rates; the time step
 //! is the smallest of the Courant, acceleration and effects' votes.
 template <Dimension D, Kernel<D> K, class I, EquationOfState E, class... Options>
-  requires PairInteraction<I, D>
+requires PairInteraction<I, D>
 class Solver {
   using Picked = detail::SolverOptions<D, Options...>;
 
@@ -52,7 +52,8 @@ class Solver {
   using Search = typename Picked::Search;
   using EffectList = typename Picked::EffectList;
   using UserBoundaries = typename Picked::UserBoundaries;
-  using BoundaryList = typename detail::JoinBoundaries<detail::OwnBoundaries<D>, UserBoundaries>::type;
+  using BoundaryList =
+      typename detail::JoinBoundaries<detail::OwnBoundaries<D>, UserBoundaries>::type;
   using TimeIntegration = typename Picked::TimeIntegration;
   using Evaluator = RateEvaluator<D, K, I, E, Search, BoundaryList, EffectList>;
   //! The particles: Particles<D>, or ParticlesWith<D, ...> when a policy declares fields.
@@ -161,7 +162,8 @@ class Solver {
   //! and the step's saved start (vector capacities).
   std::size_t memory_bytes() const {
     std::size_t total = evaluator_.memory_bytes();
-    particles_.for_each_field([&](const char*, const auto& f) { total += detail::capacity_bytes(f); });
+    particles_.for_each_field(
+        [&](const char*, const auto& f) { total += detail::capacity_bytes(f); });
     for (const auto* f : {&start_.x, &start_.v}) total += detail::capacity_bytes(*f);
     for (const auto* f : {&start_.rho, &start_.e}) total += detail::capacity_bytes(*f);
     return total;
@@ -179,14 +181,10 @@ class Solver {
   //! The kernel-corrected ∇p and the symmetric part ½(∇v + ∇vᵀ) of the kernel-corrected ∇v
   //! ((∇v)_ab = ∂v_a/∂x_b; the strain rate, all that the reconstruction reads) of particle i, as
   //! the last rate evaluation computed them (interactions with a gradient pass only).
-  const Vector& pressure_gradient(std::size_t i) const
-    requires(I::needs_gradients)
-  {
+  const Vector& pressure_gradient(std::size_t i) const requires(I::needs_gradients) {
     return evaluator_.pressure_gradients().at(i);
   }
-  Matrix strain_rate(std::size_t i) const
-    requires(I::needs_gradients)
-  {
+  Matrix strain_rate(std::size_t i) const requires(I::needs_gradients) {
     return detail::unpack<D::dims>(evaluator_.strain_rates().at(i));
   }
 
@@ -287,8 +285,9 @@ class Solver {
       }
     }
   };
-  static_assert(TimeIntegrator<TimeIntegration, Stepping>,
-                "a Solver's integrator option must model TimeIntegrator (integrator/integrator.hpp)");
+  static_assert(
+      TimeIntegrator<TimeIntegration, Stepping>,
+      "a Solver's integrator option must model TimeIntegrator (integrator/integrator.hpp)");
 
   //! The common part of both constructors: settings, effects and inputs checked.
   Solver(ParticleStore particles, std::vector<E> materials, I interaction, SolverSettings settings,
@@ -333,7 +332,8 @@ class Solver {
       filtered = next_order();
       order = filtered;
     } else {
-      order = pending_order_.empty() ? search().cell_order() : std::span<const std::uint32_t>(pending_order_);
+      order = pending_order_.empty() ? search().cell_order()
+                                     : std::span<const std::uint32_t>(pending_order_);
     }
     const bool keep_evaluation = integrator_.holds_evaluation();
     particles_.permute(order);

@@ -13,10 +13,14 @@ enum class TimeStepLimit { courant, acceleration, end_time, effect };
 //! Name of a TimeStepLimit for diagnostics.
 inline const char* to_string(TimeStepLimit limit) {
   switch (limit) {
-    case TimeStepLimit::courant: return "courant";
-    case TimeStepLimit::acceleration: return "acceleration";
-    case TimeStepLimit::end_time: return "end_time";
-    case TimeStepLimit::effect: return "effect";
+    case TimeStepLimit::courant:
+      return "courant";
+    case TimeStepLimit::acceleration:
+      return "acceleration";
+    case TimeStepLimit::end_time:
+      return "end_time";
+    case TimeStepLimit::effect:
+      return "effect";
   }
   return "?";
 }
@@ -25,7 +29,8 @@ inline const char* to_string(TimeStepLimit limit) {
 struct TimeStepInfo {
   double dt = 0.0;
   TimeStepLimit limit = TimeStepLimit::courant;
-  std::uint32_t particle = 0;  //!< creation id of the particle that set the limit (0 for an effect's)
+  std::uint32_t particle =
+      0;  //!< creation id of the particle that set the limit (0 for an effect's)
   double courant_dt = 0.0;
   double acceleration_dt = 0.0;
   //! The name of the effect whose vote limited the step (TimeStepLimit::effect), else nullptr;
@@ -33,7 +38,9 @@ struct TimeStepInfo {
   const char* effect = nullptr;
 
   //! What set the step, as a fault message names it: "courant", or the effect's name.
-  const char* limited_by() const { return limit == TimeStepLimit::effect && effect ? effect : to_string(limit); }
+  const char* limited_by() const {
+    return limit == TimeStepLimit::effect && effect ? effect : to_string(limit);
+  }
 };
 
 //! One vote on the time step: the largest stable dt a criterion allows and the particle (memory

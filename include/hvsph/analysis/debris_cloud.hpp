@@ -33,20 +33,20 @@ inline double weighted_quantile(std::vector<std::pair<double, double>> value_wei
 //! line of the radiographs, so they are measured in a tube about the axis, as mass quantiles of
 //! axial position so that no stray particle decides.
 struct CloudPointDefinition {
-  double tube_radius = 0.0;          //!< radius of the tube about the axis; 0: no restriction
-  double front_quantile = 0.99;      //!< u_c1: leading edge of all debris
-  double centre_quantile = 0.50;     //!< u_c2: centre of the projectile material's structure
-  double rear_quantile = 0.01;       //!< u_c4: rear of the projectile material
+  double tube_radius = 0.0;       //!< radius of the tube about the axis; 0: no restriction
+  double front_quantile = 0.99;   //!< u_c1: leading edge of all debris
+  double centre_quantile = 0.50;  //!< u_c2: centre of the projectile material's structure
+  double rear_quantile = 0.01;    //!< u_c4: rear of the projectile material
 };
 
 //! Axial positions of a debris cloud's characteristic points and mass centres at one time.
 struct CloudPoints {
   double time = 0.0;
-  double front = 0.0;              //!< front_quantile of the debris' axial mass distribution
-  double centre = 0.0;             //!< centre_quantile of the projectile material's
-  double rear = 0.0;               //!< rear_quantile of the projectile material's
-  double projectile_centre = 0.0;  //!< mass-weighted mean z of the projectile material
-  double debris_centre = 0.0;      //!< mass-weighted mean z of all debris
+  double front = 0.0;                //!< front_quantile of the debris' axial mass distribution
+  double centre = 0.0;               //!< centre_quantile of the projectile material's
+  double rear = 0.0;                 //!< rear_quantile of the projectile material's
+  double projectile_centre = 0.0;    //!< mass-weighted mean z of the projectile material
+  double debris_centre = 0.0;        //!< mass-weighted mean z of all debris
   double projectile_velocity = 0.0;  //!< mass-weighted mean v_z of the projectile material
   double debris_velocity = 0.0;      //!< mass-weighted mean v_z of all debris
   double debris_mass = 0.0;
@@ -127,11 +127,11 @@ inline double fitted_velocity(const std::vector<double>& t, const std::vector<do
 
 //! Velocities of the characteristic points from their positions over the last part of a run.
 struct CloudVelocities {
-  double front = 0.0;               //!< u_c1
-  double centre = 0.0;              //!< u_c2
-  double rear = 0.0;                //!< u_c4
-  double projectile_centre = 0.0;   //!< velocity of the projectile material's centre of mass
-  double debris_centre = 0.0;       //!< mean axial velocity of all debris (mass-weighted)
+  double front = 0.0;              //!< u_c1
+  double centre = 0.0;             //!< u_c2
+  double rear = 0.0;               //!< u_c4
+  double projectile_centre = 0.0;  //!< velocity of the projectile material's centre of mass
+  double debris_centre = 0.0;      //!< mean axial velocity of all debris (mass-weighted)
 };
 
 //! Fits each point's position against time over `samples` (at least two).

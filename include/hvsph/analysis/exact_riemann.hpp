@@ -283,7 +283,8 @@ class ExactRiemann {
         // Toro (2009) eq. (4.50): rho*L = rhoL [(p*/pL + (g-1)/(g+1)) / ((g-1)/(g+1) p*/pL + 1)]
         rho_star_l_ = left_.rho * (r + gm) / (gm * r + 1.0);
         // Toro (2009) eq. (4.52): SL = uL - aL sqrt((g+1)/(2g) p*/pL + (g-1)/(2g))
-        const double s = left_.u - a_l_ * std::sqrt((g + 1.0) / (2.0 * g) * r + (g - 1.0) / (2.0 * g));
+        const double s =
+            left_.u - a_l_ * std::sqrt((g + 1.0) / (2.0 * g) * r + (g - 1.0) / (2.0 * g));
         waves_.left_head = s;
         waves_.left_tail = s;
       } else {
@@ -305,7 +306,8 @@ class ExactRiemann {
         // Toro (2009) eq. (4.57): rho*R = rhoR [(p*/pR + (g-1)/(g+1)) / ((g-1)/(g+1) p*/pR + 1)]
         rho_star_r_ = right_.rho * (r + gm) / (gm * r + 1.0);
         // Toro (2009) eq. (4.59): SR = uR + aR sqrt((g+1)/(2g) p*/pR + (g-1)/(2g))
-        const double s = right_.u + a_r_ * std::sqrt((g + 1.0) / (2.0 * g) * r + (g - 1.0) / (2.0 * g));
+        const double s =
+            right_.u + a_r_ * std::sqrt((g + 1.0) / (2.0 * g) * r + (g - 1.0) / (2.0 * g));
         waves_.right_head = s;
         waves_.right_tail = s;
       } else {
@@ -328,8 +330,8 @@ class ExactRiemann {
     // Toro (2009) eq. (4.56), state inside the left fan (§4.6.3 for the vacuum case):
     // c = 2/(g+1) + (g-1)/((g+1) aL) (uL - xi)
     // rho = rhoL c^(2/(g-1)), u = 2/(g+1) [aL + (g-1)/2 uL + xi], p = pL c^(2g/(g-1))
-    const double c = std::max(
-        0.0, 2.0 / (g + 1.0) + (g - 1.0) / ((g + 1.0) * a_l_) * (left_.u - xi));
+    const double c =
+        std::max(0.0, 2.0 / (g + 1.0) + (g - 1.0) / ((g + 1.0) * a_l_) * (left_.u - xi));
     return GasState{left_.rho * std::pow(c, 2.0 / (g - 1.0)),
                     2.0 / (g + 1.0) * (a_l_ + 0.5 * (g - 1.0) * left_.u + xi),
                     left_.p * std::pow(c, 2.0 * g / (g - 1.0))};
@@ -343,8 +345,8 @@ class ExactRiemann {
     // Toro (2009) eq. (4.63), state inside the right fan (§4.6.3 for the vacuum case):
     // c = 2/(g+1) - (g-1)/((g+1) aR) (uR - xi)
     // rho = rhoR c^(2/(g-1)), u = 2/(g+1) [-aR + (g-1)/2 uR + xi], p = pR c^(2g/(g-1))
-    const double c = std::max(
-        0.0, 2.0 / (g + 1.0) - (g - 1.0) / ((g + 1.0) * a_r_) * (right_.u - xi));
+    const double c =
+        std::max(0.0, 2.0 / (g + 1.0) - (g - 1.0) / ((g + 1.0) * a_r_) * (right_.u - xi));
     return GasState{right_.rho * std::pow(c, 2.0 / (g - 1.0)),
                     2.0 / (g + 1.0) * (-a_r_ + 0.5 * (g - 1.0) * right_.u + xi),
                     right_.p * std::pow(c, 2.0 * g / (g - 1.0))};

@@ -34,8 +34,10 @@ double l1_integral(std::span<const double> x, std::span<const double> q, double 
   double sum = 0.0;
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::size_t i = order[k];
-    const double lo = k == 0 ? -std::numeric_limits<double>::infinity() : 0.5 * (x[order[k - 1]] + x[i]);
-    const double hi = k + 1 == order.size() ? std::numeric_limits<double>::infinity() : 0.5 * (x[i] + x[order[k + 1]]);
+    const double lo =
+        k == 0 ? -std::numeric_limits<double>::infinity() : 0.5 * (x[order[k - 1]] + x[i]);
+    const double hi = k + 1 == order.size() ? std::numeric_limits<double>::infinity()
+                                            : 0.5 * (x[i] + x[order[k + 1]]);
     const double width = std::min(hi, b) - std::max(lo, a);
     if (width > 0.0) sum += width * std::abs(q[i] - q_exact(x[i]));
   }
@@ -48,8 +50,8 @@ template <class Exact>
 double l1_error(std::span<const double> x, std::span<const double> q, double a, double b,
                 Exact&& q_exact) {
   detail::require(std::isfinite(a), "l1_error", "a", "finite", a);
-  detail::require(std::isfinite(b) && b > a, "l1_error", "b", "finite and > a = " +
-                  detail::to_text(a), b);
+  detail::require(std::isfinite(b) && b > a, "l1_error", "b",
+                  "finite and > a = " + detail::to_text(a), b);
   return l1_integral(x, q, a, b, q_exact) / (b - a);
 }
 

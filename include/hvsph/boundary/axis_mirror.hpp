@@ -13,8 +13,7 @@ namespace hvsph {
 //! changes neither the axial momentum nor the energy. Every solver of a geometry with an axis
 //! has it.
 template <Dimension D>
-  requires D::has_axis
-struct AxisMirror {
+requires D::has_axis struct AxisMirror {
   using Vector = typename D::Vector;
   static constexpr bool mirrors = true;
 

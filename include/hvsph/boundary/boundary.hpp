@@ -14,14 +14,17 @@ namespace hvsph {
 //!
 //! | expression | when | what it does |
 //! |---|---|---|
-//! | `b.distance(x)`, `b.reflect_point(x)`, `b.reflect_vector(v)` | `mirrors` | the distance of x from the mirror and the images of a point and a vector in it: the evaluator then keeps a ghost image of each particle near the mirror before each neighbour build |
-//! | `b.after_stage(particles, i)` | after each integrator stage, per particle | e.g. reflects a particle that crossed the mirror |
-//! | `b.constrain_rates(particles, rates)` | after the pair pass and the effects | e.g. zero rates of held particles |
-//! | `b.advances(particles, i)` | the time-step votes | false: particle i does not vote |
+//! | `b.distance(x)`, `b.reflect_point(x)`, `b.reflect_vector(v)` | `mirrors` | the distance of x
+//! from the mirror and the images of a point and a vector in it: the evaluator then keeps a ghost
+//! image of each particle near the mirror before each neighbour build | | `b.after_stage(particles,
+//! i)` | after each integrator stage, per particle | e.g. reflects a particle that crossed the
+//! mirror | | `b.constrain_rates(particles, rates)` | after the pair pass and the effects | e.g.
+//! zero rates of held particles | | `b.advances(particles, i)` | the time-step votes | false:
+//! particle i does not vote |
 template <class B, class D>
 concept Boundary = Dimension<D> && requires {
   { B::mirrors } -> std::convertible_to<bool>;
-} && (!B::mirrors || requires(const B& b, const typename D::Vector& x) {
+} &&(!B::mirrors || requires(const B& b, const typename D::Vector& x) {
   { b.distance(x) } -> std::convertible_to<double>;
   { b.reflect_point(x) } -> std::convertible_to<typename D::Vector>;
   { b.reflect_vector(x) } -> std::convertible_to<typename D::Vector>;

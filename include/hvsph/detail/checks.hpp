@@ -19,14 +19,13 @@ template <class T>
 void require(bool ok, const std::string& where, const std::string& parameter,
              const std::string& rule, const T& value) {
   if (!ok) {
-    throw std::invalid_argument(where + ": " + parameter + " must be " + rule +
-                                ", got " + to_text(value));
+    throw std::invalid_argument(where + ": " + parameter + " must be " + rule + ", got " +
+                                to_text(value));
   }
 }
 
 //! require() for the common case "finite and > 0".
-inline void require_positive(const std::string& where, const std::string& parameter,
-                             double value) {
+inline void require_positive(const std::string& where, const std::string& parameter, double value) {
   require(std::isfinite(value) && value > 0.0, where, parameter, "> 0", value);
 }
 

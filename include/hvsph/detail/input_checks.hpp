@@ -41,8 +41,9 @@ void check_solver_inputs(const P& p, std::size_t material_count) {
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
-    require(p.material[i] < material_count, "Solver", "particles.material[" + std::to_string(i) + "]",
-            "< " + std::to_string(material_count), p.material[i]);
+    require(p.material[i] < material_count, "Solver",
+            "particles.material[" + std::to_string(i) + "]", "< " + std::to_string(material_count),
+            p.material[i]);
     if constexpr (D::has_axis) {
       // a ring of mass m on the axis would have the planar mass m/(2π·0) = ∞
       require(p.x[i][D::radial] > 0.0, "Solver", "particles.x[" + std::to_string(i) + "] radius r",

@@ -35,7 +35,8 @@ struct FirstOption {
 };
 template <template <class> class Is, class Default, class O, class... Rest>
 struct FirstOption<Is, Default, O, Rest...> {
-  using type = std::conditional_t<Is<O>::value, O, typename FirstOption<Is, Default, Rest...>::type>;
+  using type =
+      std::conditional_t<Is<O>::value, O, typename FirstOption<Is, Default, Rest...>::type>;
 };
 
 //! A Solver's Options sorted by kind: a NeighbourSearch, Effects<...>, Boundaries<...> and a
@@ -58,7 +59,8 @@ struct SolverOptions {
                  ...),
                 "each Solver option is one NeighbourSearch, Effects<...>, Boundaries<...> or "
                 "TimeIntegrator");
-  static_assert((IsSearch<Options>::value + ... + 0) <= 1 && (IsEffects<Options>::value + ... + 0) <= 1 &&
+  static_assert((IsSearch<Options>::value + ... + 0) <= 1 &&
+                    (IsEffects<Options>::value + ... + 0) <= 1 &&
                     (IsBoundaries<Options>::value + ... + 0) <= 1 &&
                     (IsIntegrator<Options>::value + ... + 0) <= 1,
                 "a Solver takes each kind of option at most once");
@@ -71,8 +73,7 @@ struct OwnBoundariesOf {
   using type = Boundaries<HeldLayers>;
 };
 template <Dimension D>
-  requires D::has_axis
-struct OwnBoundariesOf<D> {
+requires D::has_axis struct OwnBoundariesOf<D> {
   using type = Boundaries<AxisMirror<D>, HeldLayers>;
 };
 template <Dimension D>
@@ -87,8 +88,10 @@ typename JoinBoundaries<OwnBoundaries<D>, User>::type join_boundaries(User user)
 //! The integrator: the one named (IntegratorByName) or a type of the user's, default-made.
 template <class T>
 T make_integrator(Integrator named) {
-  if constexpr (std::is_constructible_v<T, Integrator>) return T(named);
-  else return T{};
+  if constexpr (std::is_constructible_v<T, Integrator>)
+    return T(named);
+  else
+    return T{};
 }
 
 }  // namespace hvsph::detail

@@ -8,16 +8,18 @@
 namespace hvsph {
 
 template <Dimension D, Kernel<D> K, class I, EquationOfState E, class... Options>
-  requires PairInteraction<I, D>
+requires PairInteraction<I, D>
 void Solver<D, K, I, E, Options...>::restore(SolverState<D> state) {
   const std::size_t n = particles_.size();
   detail::require(state.next_order.size() == n, "Solver (restore)", "state.next_order.size()",
                   "== particles.x.size() = " + std::to_string(n), state.next_order.size());
-  detail::require(std::isfinite(state.time), "Solver (restore)", "state.time", "finite", state.time);
+  detail::require(std::isfinite(state.time), "Solver (restore)", "state.time", "finite",
+                  state.time);
   std::vector<std::uint8_t> seen(n, 0);
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t j = state.next_order[k];
-    detail::require(j < n && !seen[j], "Solver (restore)", "state.next_order[" + std::to_string(k) + "]",
+    detail::require(j < n && !seen[j], "Solver (restore)",
+                    "state.next_order[" + std::to_string(k) + "]",
                     "a permutation of 0 .. " + std::to_string(n - 1), j);
     seen[j] = 1;
   }
@@ -51,13 +53,14 @@ void Solver<D, K, I, E, Options...>::restore(SolverState<D> state) {
 //! acceleration is not finite, a time step that is not positive and finite, or one below
 //! min_dt_fraction of the first step's.
 template <Dimension D, Kernel<D> K, class I, EquationOfState E, class... Options>
-  requires PairInteraction<I, D>
-TimeStepInfo Solver<D, K, I, E, Options...>::stable_step() const {
+requires PairInteraction<I, D> TimeStepInfo Solver<D, K, I, E, Options...>::stable_step()
+const {
   const Evaluator& f = evaluator_;
   const std::size_t n = particles_.size();
-  const HydroVotes votes = hydro_time_step_votes(
-      particles_, f.rates(), f.signal(), f.pressure(), f.sound_speed(), settings_.courant,
-      settings_.acceleration, [&](std::size_t i) { return f.boundaries().advances(particles_, i); });
+  const HydroVotes votes =
+      hydro_time_step_votes(particles_, f.rates(), f.signal(), f.pressure(), f.sound_speed(),
+                            settings_.courant, settings_.acceleration,
+                            [&](std::size_t i) { return f.boundaries().advances(particles_, i); });
   if (votes.bad_eos < n) {
     const std::size_t i = votes.bad_eos;
     const bool p_bad = !std::isfinite(f.pressure()[i]);
@@ -69,7 +72,8 @@ TimeStepInfo Solver<D, K, I, E, Options...>::stable_step() const {
                           "signal velocity is not finite and >= 0");
   }
   if (votes.bad_acceleration < n) {
-    throw time_step_fault(votes.bad_acceleration, "|dv/dt|", f.rates().dv[votes.bad_acceleration].norm(),
+    throw time_step_fault(votes.bad_acceleration, "|dv/dt|",
+                          f.rates().dv[votes.bad_acceleration].norm(),
                           "acceleration is not finite");
   }
   TimeStepInfo info;
@@ -90,9 +94,9 @@ TimeStepInfo Solver<D, K, I, E, Options...>::stable_step() const {
   }
   info.particle = particles_.id[limiting];
   if (!(info.dt > 0.0) || !std::isfinite(info.dt)) {
-    throw time_step_fault(limiting, "dt", info.dt,
-                          std::string("time step is not positive and finite (") + info.limited_by() +
-                              " limit)");
+    throw time_step_fault(
+        limiting, "dt", info.dt,
+        std::string("time step is not positive and finite (") + info.limited_by() + " limit)");
   }
   if (first_dt_ > 0.0 && info.dt < settings_.min_dt_fraction * first_dt_) {
     std::ostringstream why;
@@ -105,8 +109,8 @@ TimeStepInfo Solver<D, K, I, E, Options...>::stable_step() const {
 
 //! "<dt> (<limit> limit, particle id <k>)" of a step, for fault messages.
 template <Dimension D, Kernel<D> K, class I, EquationOfState E, class... Options>
-  requires PairInteraction<I, D>
-std::string Solver<D, K, I, E, Options...>::describe(const TimeStepInfo& s) {
+requires PairInteraction<I, D> std::string Solver<D, K, I, E, Options...>::describe(
+    const TimeStepInfo& s) {
   std::ostringstream out;
   out << s.dt << " (" << s.limited_by() << " limit, particle id " << s.particle << ")";
   return out.str();
@@ -115,10 +119,9 @@ std::string Solver<D, K, I, E, Options...>::describe(const TimeStepInfo& s) {
 //! A fault found while choosing the time step at particle i (nothing has changed yet); the
 //! current state is the last good one.
 template <Dimension D, Kernel<D> K, class I, EquationOfState E, class... Options>
-  requires PairInteraction<I, D>
-SimulationFault Solver<D, K, I, E, Options...>::time_step_fault(std::size_t i, const char* field,
-                                                                double value,
-                                                                const std::string& what_went_wrong) const {
+requires PairInteraction<I, D> SimulationFault Solver<D, K, I, E, Options...>::time_step_fault(
+    std::size_t i, const char* field, double value, const std::string& what_went_wrong)
+const {
   FaultDetails d;
   d.step = steps_ + 1;
   d.time = time_;
@@ -137,14 +140,15 @@ SimulationFault Solver<D, K, I, E, Options...>::time_step_fault(std::size_t i, c
   good.pressure = pressures(particles_);
   good.time = time_;
   good.steps = steps_;
-  return SimulationFault(what.str(), std::move(d), std::make_shared<const std::any>(std::move(good)));
+  return SimulationFault(what.str(), std::move(d),
+                         std::make_shared<const std::any>(std::move(good)));
 }
 
 //! Stops the run at the invalid particle `bad` (found after the integrator's `stage` of the step
 //! that began at step_.t0), naming the step, time, particle id and position, the bad field and
 //! value, and the time steps; the step's start is the last good state.
 template <Dimension D, Kernel<D> K, class I, EquationOfState E, class... Options>
-  requires PairInteraction<I, D>
+requires PairInteraction<I, D>
 void Solver<D, K, I, E, Options...>::state_fault(std::size_t bad, int stage) {
   state_fault_ = true;
   FaultDetails d;
@@ -159,8 +163,8 @@ void Solver<D, K, I, E, Options...>::state_fault(std::size_t bad, int stage) {
              (steps_ > 1 ? ", previous " + describe(previous_step_) : std::string());
   std::ostringstream what;
   what << "Solver: step " << d.step << " (t = " << step_.t0 << " to " << time_ << ", "
-       << integrator_.name() << " stage " << stage << "): particle id " << d.particle
-       << " at x = (" << particles_.x[bad].transpose() << ") has "
+       << integrator_.name() << " stage " << stage << "): particle id " << d.particle << " at x = ("
+       << particles_.x[bad].transpose() << ") has "
        << (d.field == "rho" ? "non-positive or non-finite " : "non-finite ") << d.field << " = "
        << d.value << " (rho = " << particles_.rho[bad] << ", e = " << particles_.e[bad] << ", v = ("
        << particles_.v[bad].transpose() << ")); " << d.reason;
@@ -169,7 +173,8 @@ void Solver<D, K, I, E, Options...>::state_fault(std::size_t bad, int stage) {
   good.pressure = pressures(good.particles);
   good.time = step_.t0;
   good.steps = steps_ - 1;
-  throw SimulationFault(what.str(), std::move(d), std::make_shared<const std::any>(std::move(good)));
+  throw SimulationFault(what.str(), std::move(d),
+                        std::make_shared<const std::any>(std::move(good)));
 }
 
 }  // namespace hvsph

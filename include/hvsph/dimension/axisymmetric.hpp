@@ -83,8 +83,8 @@ struct Axisymmetric {
 
   //! Adds the pair (i, j) to i's hoop sum: j's pair mass and planar mass, its density, and the
   //! kernel slope and direction of the pair.
-  static void add_to_hoop_sum(HoopSum& sum, double pair_mass_j, double planar_mass_j,
-                              double rho_j, double dwdr, const Vector& e_ij) {
+  static void add_to_hoop_sum(HoopSum& sum, double pair_mass_j, double planar_mass_j, double rho_j,
+                              double dwdr, const Vector& e_ij) {
     sum.weight_excess += ((pair_mass_j - planar_mass_j) / rho_j * dwdr) * e_ij;
   }
 

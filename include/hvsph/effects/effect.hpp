@@ -16,12 +16,15 @@ namespace hvsph {
 //!
 //! | expression | when | what it does |
 //! |---|---|---|
-//! | `f.add_rates(particles, rates)` | after the pair pass, before the boundaries' constraints | adds the effect's rates |
-//! | `f.time_step(particles, rates)` → TimeStepVote | each step | votes on dt (Solver names the effect when it limits) |
-//! | `f.after_stage(particles, i)` | after each integrator stage, per particle | acts on the state |
-//! | `f.energy(particles)` → double | budgets | energy the effect holds (e.g. a potential), part of Budget::total_energy() |
-//! | `f.validate()` | at construction | throws naming a bad parameter |
-//! | `F::fields` | the solver type | a FieldList of per-particle fields it needs (fields.hpp): the solver's particles then carry them, re-sorted, checkpointed and written to VTK with the rest; its hooks reach them as `p.fields.template get<Tag>()` (hooks as templates on the particle type P) |
+//! | `f.add_rates(particles, rates)` | after the pair pass, before the boundaries' constraints |
+//! adds the effect's rates | | `f.time_step(particles, rates)` → TimeStepVote | each step | votes
+//! on dt (Solver names the effect when it limits) | | `f.after_stage(particles, i)` | after each
+//! integrator stage, per particle | acts on the state | | `f.energy(particles)` → double | budgets
+//! | energy the effect holds (e.g. a potential), part of Budget::total_energy() | | `f.validate()`
+//! | at construction | throws naming a bad parameter | | `F::fields` | the solver type | a
+//! FieldList of per-particle fields it needs (fields.hpp): the solver's particles then carry them,
+//! re-sorted, checkpointed and written to VTK with the rest; its hooks reach them as
+//! `p.fields.template get<Tag>()` (hooks as templates on the particle type P) |
 template <class F, class D>
 concept Effect = Dimension<D> && requires(const F& f) {
   { f.name() } -> std::convertible_to<const char*>;

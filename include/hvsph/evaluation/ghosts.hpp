@@ -19,7 +19,8 @@ namespace hvsph {
 //! have none of their own. Each mirror images every particle that a real particle can reach
 //! through it (Omang, Børve & Trulsen 2006, J Comput Phys 213, §4): i reaches the image of j when
 //! d_i + d_j < support·max(h_i, h_j), d the distance from the mirror, so j needs an image when
-//! d_j < support·max(h_j, h_m), h_m the largest h of the particles that reach the mirror themselves.
+//! d_j < support·max(h_j, h_m), h_m the largest h of the particles that reach the mirror
+//! themselves.
 template <Dimension D, class Bounds>
 class MirrorGhosts {
  public:
@@ -60,7 +61,8 @@ class MirrorGhosts {
     h_.assign(p.h.begin(), p.h.end());
     for (std::size_t g = 0; g < ghost_of_.size(); ++g) {
       const std::uint32_t i = ghost_of_[g];
-      with_mirror_of_ghost(g, boundaries, [&](const auto& b) { x_.push_back(b.reflect_point(p.x[i])); });
+      with_mirror_of_ghost(g, boundaries,
+                           [&](const auto& b) { x_.push_back(b.reflect_point(p.x[i])); });
       h_.push_back(p.h[i]);
     }
   }
@@ -90,9 +92,9 @@ class MirrorGhosts {
   }
 
  private:
-  std::vector<std::uint32_t> ghost_of_;  //!< the ghosts' source particles
+  std::vector<std::uint32_t> ghost_of_;           //!< the ghosts' source particles
   std::array<std::size_t, mirrors + 1> begin_{};  //!< first ghost of each mirror
-  std::vector<Vector> x_;                //!< particles then ghosts
+  std::vector<Vector> x_;                         //!< particles then ghosts
   std::vector<double> h_;
 };
 

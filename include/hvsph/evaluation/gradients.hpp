@@ -25,8 +25,10 @@ struct GradientPass {
   using SymmetricMatrix = detail::PackedSymmetric<D::dims>;
 
   static void run(Ev& ev) {
-    if constexpr (Ev::symmetric_pass) each_pair_once(ev);
-    else per_particle(ev);
+    if constexpr (Ev::symmetric_pass)
+      each_pair_once(ev);
+    else
+      per_particle(ev);
   }
 
   //! M_i⁻¹, or zero where M_i is singular (too few neighbours to fit a gradient): then the
@@ -87,7 +89,8 @@ struct GradientPass {
         if (!ev.geometry(i, j, g)) continue;
         const double volume_j = p.m[j] * ev.inverse_density_[j];
         // (x_j - x_i) ⊗ ∇_i W_ij = -r W' e_ij ⊗ e_ij
-        const SymmetricMatrix outer = detail::symmetric_outer<D::dims>(g.e_ij, -(g.r * g.dwdr) * g.e_ij);
+        const SymmetricMatrix outer =
+            detail::symmetric_outer<D::dims>(g.e_ij, -(g.r * g.dwdr) * g.e_ij);
         sum += volume_j * outer;
         add_to_correction(ev, j, volume_i * outer);
       }
@@ -95,8 +98,8 @@ struct GradientPass {
     });
     HVSPH_PARALLEL_FOR
     for (std::size_t i = 0; i < n; ++i) {
-      const SymmetricMatrix inverse =
-          detail::symmetric_part<D::dims>(correction_inverse(detail::unpack<D::dims>(correction(ev, i))));
+      const SymmetricMatrix inverse = detail::symmetric_part<D::dims>(
+          correction_inverse(detail::unpack<D::dims>(correction(ev, i))));
       set_correction(ev, i, inverse);
     }
     ev.grad_p_.assign(n, Vector::Zero());
@@ -131,8 +134,7 @@ struct GradientPass {
     const std::size_t n = p.size();
     ev.grad_p_.resize(n);
     ev.strain_rate_.resize(n);
-    HVSPH_PRAGMA(omp parallel)
-    {  // one decoding buffer per thread
+    HVSPH_PRAGMA(omp parallel) {  // one decoding buffer per thread
       NeighbourBuffer buffer;
       HVSPH_PRAGMA(omp for schedule(dynamic, 256))
       for (std::size_t i = 0; i < n; ++i) {

@@ -30,8 +30,7 @@ struct GeometricSumOf {
   using type = NoGeometricSum<D>;
 };
 template <class D>
-  requires D::has_geometric_sources
-struct GeometricSumOf<D> {
+requires D::has_geometric_sources struct GeometricSumOf<D> {
   using type = typename D::HoopSum;
 };
 }  // namespace detail
@@ -44,11 +43,12 @@ using GeometricSum = typename detail::GeometricSumOf<D>::type;
 //! particles and materials, h by the smoothing rule, the boundaries' ghosts, the neighbour
 //! build, the EOS, the gradients (interactions that reconstruct), the pair pass, the effects'
 //! rates and the boundaries' constraints. The particles are a Particles<D> or a store with the
-//! fields the policies declare (ParticlesWith), which the effects and boundaries receive whole. The rates, signal velocities, pressures and sound
-//! speeds of the last evaluation stay readable until the next one.
+//! fields the policies declare (ParticlesWith), which the effects and boundaries receive whole. The
+//! rates, signal velocities, pressures and sound speeds of the last evaluation stay readable until
+//! the next one.
 template <Dimension D, Kernel<D> K, class I, EquationOfState E, NeighbourSearch<D> S, class Bounds,
           class Effs>
-  requires PairInteraction<I, D>
+requires PairInteraction<I, D>
 class RateEvaluator {
  public:
   using Vector = typename D::Vector;
@@ -66,10 +66,10 @@ class RateEvaluator {
   static constexpr bool symmetric_pass = !has_ghosts && !D::has_geometric_sources;
   //! Whether the search lists each pair once (CellList::build_pairs_once), for the symmetric
   //! pass (and the symmetric gradient pass of second-order interactions).
-  static constexpr bool pairs_once =
-      symmetric_pass && requires(S& s, const std::vector<Vector>& x, const std::vector<double>& h) {
-        s.build_pairs_once(x, h, 1.0);
-      };
+  static constexpr bool pairs_once = symmetric_pass && requires(S & s, const std::vector<Vector>& x,
+                                                                const std::vector<double>& h) {
+    s.build_pairs_once(x, h, 1.0);
+  };
 
   RateEvaluator(I interaction, double eta, Bounds boundaries, Effs effects)
       : interaction_(interaction),
@@ -171,8 +171,10 @@ class RateEvaluator {
 
   //! Directed neighbour pairs (i, j) of the last build.
   std::size_t pair_count() const {
-    if constexpr (pairs_once) return 2 * search_.pair_count();
-    else return search_.pair_count();
+    if constexpr (pairs_once)
+      return 2 * search_.pair_count();
+    else
+      return search_.pair_count();
   }
 
   //! Bytes the evaluator keeps between evaluations (vector capacities).
@@ -189,9 +191,12 @@ class RateEvaluator {
 
   //! η V^(1/d) (sqrt and cbrt rather than pow: a few times cheaper).
   double smoothing_length(double volume) const {
-    if constexpr (D::dims == 1) return eta_ * volume;
-    else if constexpr (D::dims == 2) return eta_ * std::sqrt(volume);
-    else return eta_ * std::cbrt(volume);
+    if constexpr (D::dims == 1)
+      return eta_ * volume;
+    else if constexpr (D::dims == 2)
+      return eta_ * std::sqrt(volume);
+    else
+      return eta_ * std::cbrt(volume);
   }
 
  private:
@@ -220,18 +225,24 @@ class RateEvaluator {
 
   //! Positions and smoothing lengths that the neighbour indices refer to (with ghosts).
   const std::vector<Vector>& search_positions() const {
-    if constexpr (has_ghosts) return ghosts_.positions();
-    else return particles().x;
+    if constexpr (has_ghosts)
+      return ghosts_.positions();
+    else
+      return particles().x;
   }
   const std::vector<double>& search_smoothing() const {
-    if constexpr (has_ghosts) return ghosts_.smoothing();
-    else return particles().h;
+    if constexpr (has_ghosts)
+      return ghosts_.smoothing();
+    else
+      return particles().h;
   }
 
   //! The real particle behind neighbour index j (j itself unless j is a ghost).
   std::size_t source_of(std::size_t j) const {
-    if constexpr (has_ghosts) return ghosts_.source_of(j, particles().size());
-    else return j;
+    if constexpr (has_ghosts)
+      return ghosts_.source_of(j, particles().size());
+    else
+      return j;
   }
 
   //! Velocity of neighbour index j (a ghost moves as the mirror image of its source).
@@ -255,15 +266,18 @@ class RateEvaluator {
     if constexpr (has_ghosts) {
       if (i >= p.size()) {
         State s = load(source_of(i));
-        ghosts_.with_mirror_of_ghost(i - p.size(), boundaries_, [&](const auto& b) { s = mirrored(b, s); });
+        ghosts_.with_mirror_of_ghost(i - p.size(), boundaries_,
+                                     [&](const auto& b) { s = mirrored(b, s); });
         return s;
       }
     }
     State s;
     s.x = p.x[i];
     s.v = p.v[i];
-    if constexpr (D::has_geometric_sources) s.mass = kernel_mass_[i];
-    else s.mass = D::kernel_mass(p.m[i], p.x[i]);
+    if constexpr (D::has_geometric_sources)
+      s.mass = kernel_mass_[i];
+    else
+      s.mass = D::kernel_mass(p.m[i], p.x[i]);
     s.rho = p.rho[i];
     s.inverse_rho = inverse_density_[i];
     s.e = p.e[i];
@@ -343,9 +357,8 @@ class RateEvaluator {
   //! round-off, and the pass does half the pair arithmetic of a gather.
   void accumulate_each_pair_once() {
     signal_.assign(sound_speed_.begin(), sound_speed_.end());
-    for_each_owner_in_blocks([this](std::size_t i, NeighbourBuffer& buffer) {
-      accumulate_pairs_of(i, buffer);
-    });
+    for_each_owner_in_blocks(
+        [this](std::size_t i, NeighbourBuffer& buffer) { accumulate_pairs_of(i, buffer); });
   }
 
   //! Adds the pairs i owns (owned_neighbours_of) to the rates and signal velocities of i and j.
@@ -379,8 +392,7 @@ class RateEvaluator {
     const Particles<D>& p = particles();
     const std::size_t n = p.size();
     signal_.assign(n, 0.0);
-    HVSPH_PRAGMA(omp parallel)
-    {  // one decoding buffer per thread
+    HVSPH_PRAGMA(omp parallel) {  // one decoding buffer per thread
       NeighbourBuffer buffer;
       HVSPH_PRAGMA(omp for schedule(dynamic, 256))
       for (std::size_t i = 0; i < n; ++i) {
@@ -432,12 +444,14 @@ class RateEvaluator {
   const Particles<D>* particles_ = nullptr;  //!< those of the evaluation under way
   Rates<D> rates_;
   std::vector<double> pressure_, sound_speed_, signal_;
-  std::vector<double> inverse_density_;  //!< 1/ρ of each particle
+  std::vector<double> inverse_density_;             //!< 1/ρ of each particle
   std::vector<double> inverse_h_, gradient_scale_;  //!< per neighbour index (update_kernel_factors)
   std::vector<double> kernel_mass_, pair_weight_;   //!< RZ only: planar mass, pair weight
-  std::vector<Vector> grad_p_;                   //!< ∇p (gradient pass)
-  std::vector<SymmetricMatrix> strain_rate_;     //!< ½(∇v + ∇vᵀ) (gradient pass)
-  [[no_unique_address]] std::conditional_t<has_ghosts, MirrorGhosts<D, Bounds>, detail::NoGeometricSum<D>> ghosts_;
+  std::vector<Vector> grad_p_;                      //!< ∇p (gradient pass)
+  std::vector<SymmetricMatrix> strain_rate_;        //!< ½(∇v + ∇vᵀ) (gradient pass)
+  [[no_unique_address]] std::conditional_t<has_ghosts, MirrorGhosts<D, Bounds>,
+                                           detail::NoGeometricSum<D>>
+      ghosts_;
 };
 
 }  // namespace hvsph

@@ -33,12 +33,14 @@ HydroVotes hydro_time_step_votes(const Particles<D>& p, const Rates<D>& rates,
     if (!std::isfinite(pressure[i]) || !std::isfinite(sound_speed[i])) {
       votes.bad_eos = std::min(votes.bad_eos, i);
     }
-    if (!(signal[i] >= 0.0) || !std::isfinite(signal[i])) votes.bad_signal = std::min(votes.bad_signal, i);
+    if (!(signal[i] >= 0.0) || !std::isfinite(signal[i]))
+      votes.bad_signal = std::min(votes.bad_signal, i);
     const double dt_c = courant * h / signal[i];
     if (dt_c < votes.courant.dt) votes.courant = {dt_c, i};
     const double a = rates.dv[i].norm();
     if (!std::isfinite(a)) votes.bad_acceleration = std::min(votes.bad_acceleration, i);
-    const double dt_a = a > 0.0 ? acceleration * std::sqrt(h / a) : std::numeric_limits<double>::infinity();
+    const double dt_a =
+        a > 0.0 ? acceleration * std::sqrt(h / a) : std::numeric_limits<double>::infinity();
     if (dt_a < votes.acceleration.dt) votes.acceleration = {dt_a, i};
   }
   return votes;

@@ -15,9 +15,15 @@ class IntegratorByName {
  public:
   explicit IntegratorByName(Integrator which = Integrator::ssp_rk2) {
     switch (which) {
-      case Integrator::ssp_rk2: chosen_ = SspRk2{}; break;
-      case Integrator::leapfrog: chosen_ = Leapfrog{}; break;
-      case Integrator::ssp_rk3: chosen_ = SspRk3{}; break;
+      case Integrator::ssp_rk2:
+        chosen_ = SspRk2{};
+        break;
+      case Integrator::leapfrog:
+        chosen_ = Leapfrog{};
+        break;
+      case Integrator::ssp_rk3:
+        chosen_ = SspRk3{};
+        break;
     }
   }
 

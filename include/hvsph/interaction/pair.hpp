@@ -64,13 +64,13 @@ struct PairRates {
 //! one value to both particles). Optional: `pair_rates(i, j, g)` → PairRates, both rates in one
 //! evaluation (rates_of_pair() falls back on two calls of `rate`).
 template <class I, class D>
-concept PairInteraction =
-    Dimension<D> && requires(const I& interaction, const typename I::template State<D>& a,
-                             const PairGeometry<D>& g) {
-      { I::needs_gradients } -> std::convertible_to<bool>;
-      { interaction.rate(a, a, g) } -> std::same_as<PairRate<D>>;
-      { interaction.signal_velocity(a, a, g) } -> std::convertible_to<double>;
-    };
+concept PairInteraction = Dimension<D> &&
+    requires(const I& interaction, const typename I::template State<D>& a,
+             const PairGeometry<D>& g) {
+  { I::needs_gradients } -> std::convertible_to<bool>;
+  { interaction.rate(a, a, g) } -> std::same_as<PairRate<D>>;
+  { interaction.signal_velocity(a, a, g) } -> std::convertible_to<double>;
+};
 
 //! The geometry of the pair (i, j) as j sees it: e_ji = -e_ij; r, dW/dr and h_ij are symmetric.
 template <Dimension D>

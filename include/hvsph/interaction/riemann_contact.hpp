@@ -47,8 +47,8 @@ struct LinearReconstruction {
   using State = PairStateWithGradients<D>;
 };
 
-//! Continuity through the contact velocity, seed eq. (11): dρ_i/dt = -2ρ_i Σ (m_j/ρ_j)(U_i - U*) W'/h.
-//! U* carries the pressure term -(p_j - p_i)/(Z_i + Z_j), a diffusion of density that lets ρ
+//! Continuity through the contact velocity, seed eq. (11): dρ_i/dt = -2ρ_i Σ (m_j/ρ_j)(U_i - U*)
+//! W'/h. U* carries the pressure term -(p_j - p_i)/(Z_i + Z_j), a diffusion of density that lets ρ
 //! drift from the particles' spacing after a strong start-up (docs/accuracy-cost.md).
 struct ContactContinuity {
   static constexpr bool kinematic = false;

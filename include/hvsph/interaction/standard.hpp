@@ -67,8 +67,8 @@ struct ArtificialConductivity {
 
   ArtificialConductivity() = default;
   explicit ArtificialConductivity(double alpha_u_) : alpha_u(alpha_u_) {
-    detail::require(std::isfinite(alpha_u) && alpha_u >= 0.0, "ArtificialConductivity",
-                    "alpha_u", ">= 0", alpha_u);
+    detail::require(std::isfinite(alpha_u) && alpha_u >= 0.0, "ArtificialConductivity", "alpha_u",
+                    ">= 0", alpha_u);
   }
 
   //! Whether the flux is on (α_u > 0); off at run time, Standard skips it.
@@ -85,8 +85,7 @@ struct ArtificialConductivity {
   }
   //! The same with 1/ρ̄_ij given.
   template <Dimension D>
-  PairTerms pair_terms(const PairState<D>& i, const PairState<D>& j,
-                       double inverse_rho_bar) const {
+  PairTerms pair_terms(const PairState<D>& i, const PairState<D>& j, double inverse_rho_bar) const {
     return {std::sqrt(std::abs(i.p - j.p) * inverse_rho_bar), inverse_rho_bar};
   }
 
@@ -99,8 +98,7 @@ struct ArtificialConductivity {
 
   //! Contribution of j to de_i/dt (Price 2008 eq. 28).
   template <Dimension D>
-  double energy_rate(const PairState<D>& i, const PairState<D>& j,
-                     const PairGeometry<D>& g) const {
+  double energy_rate(const PairState<D>& i, const PairState<D>& j, const PairGeometry<D>& g) const {
     return energy_rate(j.mass, i.e, j.e, pair_terms(i, j), g.dwdr);
   }
 };

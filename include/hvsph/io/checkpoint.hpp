@@ -74,7 +74,9 @@ class CheckpointWriter {
     const auto* bytes = reinterpret_cast<const char*>(&value);
     buffer_.insert(buffer_.end(), bytes, bytes + sizeof(T));
   }
-  void put_bytes(const char* bytes, std::size_t n) { buffer_.insert(buffer_.end(), bytes, bytes + n); }
+  void put_bytes(const char* bytes, std::size_t n) {
+    buffer_.insert(buffer_.end(), bytes, bytes + n);
+  }
   template <class T>
   void put_all(const std::vector<T>& values) {
     for (const T& v : values) put(v);
@@ -88,8 +90,10 @@ class CheckpointWriter {
   //! A particle field: vectors component by component, scalars as they are.
   template <class T>
   void put_field(const std::vector<T>& values) {
-    if constexpr (requires { T::RowsAtCompileTime; }) put_vectors(values);
-    else put_all(values);
+    if constexpr (requires { T::RowsAtCompileTime; })
+      put_vectors(values);
+    else
+      put_all(values);
   }
   const std::vector<char>& bytes() const { return buffer_; }
 
@@ -135,8 +139,10 @@ class CheckpointReader {
   //! A particle field of n values, as CheckpointWriter::put_field wrote it.
   template <class T>
   void get_field(std::vector<T>& values, std::size_t n, const char* what) {
-    if constexpr (requires { T::RowsAtCompileTime; }) get_vectors(values, n, what);
-    else get_all(values, n, what);
+    if constexpr (requires { T::RowsAtCompileTime; })
+      get_vectors(values, n, what);
+    else
+      get_all(values, n, what);
   }
   std::size_t remaining() const { return bytes_.size() - at_; }
   [[noreturn]] void fail(const std::string& what) const {
@@ -274,8 +280,8 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& file) {
   }
   const auto flags = r.get<std::uint32_t>("the geometry flags");
   if (flags != detail::geometry_flags<D>()) {
-    r.fail("wrong geometry: the file's flags are " + std::to_string(flags) + " (1: sources, 2: axis), expected " +
-           std::to_string(detail::geometry_flags<D>()));
+    r.fail("wrong geometry: the file's flags are " + std::to_string(flags) +
+           " (1: sources, 2: axis), expected " + std::to_string(detail::geometry_flags<D>()));
   }
   const auto count = r.get<std::uint64_t>("the particle count");
   // Each particle takes at least this many bytes: refuse counts the file cannot hold.
@@ -344,7 +350,8 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& file) {
     for (std::uint32_t k = 0; k < field_count; ++k) {
       typename Checkpoint<D>::SavedField f;
       const auto length = r.get<std::uint32_t>("a declared field's name length");
-      if (length == 0 || length > 256) r.fail("corrupt: declared field name length " + std::to_string(length));
+      if (length == 0 || length > 256)
+        r.fail("corrupt: declared field name length " + std::to_string(length));
       f.name.resize(length);
       r.get_bytes(f.name.data(), length, "a declared field's name");
       f.element_bytes = r.get<std::uint32_t>("a declared field's value size");
@@ -408,7 +415,8 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& file) {
 template <class SolverT, class... Extras>
 SolverT restore_solver(Checkpoint<typename SolverT::Dim> checkpoint,
                        std::vector<typename SolverT::Eos> materials,
-                       typename SolverT::Interaction interaction = {}, Extras&&... effects_and_boundaries) {
+                       typename SolverT::Interaction interaction = {},
+                       Extras&&... effects_and_boundaries) {
   using Store = typename SolverT::ParticleStore;
   std::vector<bool> used(checkpoint.fields.size(), false);
   Store particles(std::move(checkpoint.particles));
@@ -417,13 +425,15 @@ SolverT restore_solver(Checkpoint<typename SolverT::Dim> checkpoint,
       std::size_t k = 0;
       while (k < checkpoint.fields.size() && checkpoint.fields[k].name != name) ++k;
       if (k == checkpoint.fields.size()) {
-        throw std::runtime_error(std::string("restore_solver: the checkpoint has no field '") + name +
-                                 "', which this solver's policies declare");
+        throw std::runtime_error(std::string("restore_solver: the checkpoint has no field '") +
+                                 name + "', which this solver's policies declare");
       }
       const auto& saved = checkpoint.fields[k];
-      if (saved.element_bytes != sizeof(field[0]) || saved.bytes.size() != field.size() * sizeof(field[0])) {
+      if (saved.element_bytes != sizeof(field[0]) ||
+          saved.bytes.size() != field.size() * sizeof(field[0])) {
         throw std::runtime_error(std::string("restore_solver: field '") + name + "' has " +
-                                 std::to_string(saved.element_bytes) + " bytes a value in the checkpoint, " +
+                                 std::to_string(saved.element_bytes) +
+                                 " bytes a value in the checkpoint, " +
                                  std::to_string(sizeof(field[0])) + " in this solver");
       }
       std::memcpy(field.data(), saved.bytes.data(), saved.bytes.size());
@@ -432,7 +442,8 @@ SolverT restore_solver(Checkpoint<typename SolverT::Dim> checkpoint,
   }
   for (std::size_t k = 0; k < used.size(); ++k) {
     if (!used[k]) {
-      throw std::runtime_error("restore_solver: the checkpoint has a field '" + checkpoint.fields[k].name +
+      throw std::runtime_error("restore_solver: the checkpoint has a field '" +
+                               checkpoint.fields[k].name +
                                "' that this solver's policies do not declare");
     }
   }

@@ -225,9 +225,9 @@ struct Canvas {
 //! Throws std::invalid_argument for a bad style or particle field, std::runtime_error naming the
 //! file if it cannot be written.
 template <Dimension D>
-  requires(D::dims >= 2)
-void write_side_view_png(const std::filesystem::path& file, const Particles<D>& particles,
-                         const SideViewStyle& style = {}) {
+requires(D::dims >= 2) void write_side_view_png(const std::filesystem::path& file,
+                                                const Particles<D>& particles,
+                                                const SideViewStyle& style = {}) {
   const char* where = "write_side_view_png";
   detail::require_positive(where, "style.width", style.width);
   detail::require_positive(where, "style.height", style.height);

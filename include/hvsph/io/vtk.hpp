@@ -33,12 +33,23 @@ inline std::string xml_escaped(const std::string& text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -48,8 +59,8 @@ inline std::string xml_escaped(const std::string& text) {
 template <class WriteTuple>
 void write_vtk_array(std::ostream& out, const char* type, const char* name, int components,
                      std::size_t count, WriteTuple&& write_tuple) {
-  out << "        <DataArray type=\"" << type << "\" Name=\"" << name
-      << "\" NumberOfComponents=\"" << components << "\" format=\"ascii\">\n";
+  out << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\""
+      << components << "\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < count; ++i) {
     out << "          ";
     write_tuple(i);
@@ -151,7 +162,8 @@ void write_vtu(const std::filesystem::path& file, const ParticlesWith<D, Extra>&
                std::span<const double> pressure) {
   const std::size_t n = particles.size();
   particles.fields.for_each_field([&](const char* name, const auto& field) {
-    detail::require(field.size() == n, "write_vtu", std::string("particles.fields.") + name + ".size()",
+    detail::require(field.size() == n, "write_vtu",
+                    std::string("particles.fields.") + name + ".size()",
                     "== particles.size() = " + std::to_string(n), field.size());
   });
   detail::write_vtu_with(file, particles, pressure, [&](std::ostream& out) {
@@ -163,7 +175,6 @@ void write_vtu(const std::filesystem::path& file, const ParticlesWith<D, Extra>&
     });
   });
 }
-
 
 //! A ParaView time series (.pvd collection) of .vtu files. The collection file is rewritten
 //! whole, through a temporary file renamed over it, at construction and by every add(), so

@@ -14,17 +14,20 @@ struct CubicBSpline {
   template <int Dims>
   static constexpr double norm(double h) {
     static_assert(Dims >= 1 && Dims <= 3, "CubicBSpline: Dims must be 1, 2 or 3");
-    if constexpr (Dims == 1) return 1.0 / (1.5 * h);
-    else if constexpr (Dims == 2) return 1.0 / (0.7 * std::numbers::pi * h * h);
-    else return 1.0 / (std::numbers::pi * h * h * h);
+    if constexpr (Dims == 1)
+      return 1.0 / (1.5 * h);
+    else if constexpr (Dims == 2)
+      return 1.0 / (0.7 * std::numbers::pi * h * h);
+    else
+      return 1.0 / (std::numbers::pi * h * h * h);
   }
 
   //! W(q h, h) with q = r/h (seed eq. 17).
   template <int Dims>
   static constexpr double value(double q, double h) {
     if (q >= 2.0) return 0.0;
-    const double shape = q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q
-                                 : 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
+    const double shape =
+        q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
     return norm<Dims>(h) * shape;
   }
 

@@ -214,9 +214,10 @@ class CellList {
     // Cells are 32-bit indices; particles too, and their differences j - i 32-bit signed.
     if (cells >= std::numeric_limits<std::uint32_t>::max() ||
         n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
-      throw std::invalid_argument("CellList::build: the grid needs " + std::to_string(cells) +
-                                  " cells for " + std::to_string(n) +
-                                  " particles; at most 2^32 - 2 cells and 2^31 - 1 particles are supported");
+      throw std::invalid_argument(
+          "CellList::build: the grid needs " + std::to_string(cells) + " cells for " +
+          std::to_string(n) +
+          " particles; at most 2^32 - 2 cells and 2^31 - 1 particles are supported");
     }
     cell_of_.resize(n);
     HVSPH_PARALLEL_FOR
@@ -227,7 +228,8 @@ class CellList {
     for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
     std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
     // Stable scatter: within a cell, particles keep their index order.
-    for (std::size_t i = 0; i < n; ++i) order_[cell_start_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i)
+      order_[cell_start_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
     // The scatter advanced every start to the next cell's; shift back.
     for (std::uint64_t c = cells; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
     cell_start_[0] = 0;
@@ -250,7 +252,8 @@ class CellList {
     const std::size_t n = x.size();
     lists_.offsets.resize(n + 1);
     lists_.offsets[0] = 0;
-    const std::size_t blocks = std::min<std::size_t>(n, static_cast<std::size_t>(detail::max_threads()));
+    const std::size_t blocks =
+        std::min<std::size_t>(n, static_cast<std::size_t>(detail::max_threads()));
     if (last_block_total_.size() != blocks) last_block_total_.assign(blocks, 0);
     std::vector<std::uint64_t> region_start(blocks + 1, 0);
     for (std::size_t b = 0; b < blocks; ++b) {
@@ -278,7 +281,8 @@ class CellList {
       const std::uint32_t* order = order_.data();
       const double* sorted_h = sorted_h_.data();
       std::array<const double*, D::dims> sorted_x{};
-      for (std::size_t d = 0; d < static_cast<std::size_t>(D::dims); ++d) sorted_x[d] = sorted_x_[d].data();
+      for (std::size_t d = 0; d < static_cast<std::size_t>(D::dims); ++d)
+        sorted_x[d] = sorted_x_[d].data();
       for (std::size_t i = begin; i < end; ++i) {
         std::size_t count = 0;
         // a copy on purpose: the scan below executes fewer instructions than through x[i]
@@ -323,8 +327,10 @@ class CellList {
           ahead = std::max(ahead, d);
           behind = std::min(behind, d);
         }
-        block_reach.forward = std::max<std::size_t>(block_reach.forward, static_cast<std::size_t>(ahead));
-        block_reach.backward = std::max<std::size_t>(block_reach.backward, static_cast<std::size_t>(-static_cast<std::int64_t>(behind)));
+        block_reach.forward =
+            std::max<std::size_t>(block_reach.forward, static_cast<std::size_t>(ahead));
+        block_reach.backward = std::max<std::size_t>(
+            block_reach.backward, static_cast<std::size_t>(-static_cast<std::int64_t>(behind)));
         const std::size_t most = neighbour_codes::escape_size * count;
         if (!spilling && kept + most > room) {  // continue in the spill buffer
           in_region[block] = kept;
@@ -342,8 +348,10 @@ class CellList {
         block_entries += count;
         lists_.offsets[i + 1] = written;  // a count for now
       }
-      if (spilling) spilled[block] = kept;
-      else in_region[block] = kept;
+      if (spilling)
+        spilled[block] = kept;
+      else
+        in_region[block] = kept;
       entries[block] = block_entries;
       candidates[block] = block_candidates;
       reach_of_block[block] = block_reach;
@@ -407,7 +415,8 @@ class CellList {
     const std::size_t n = h.size();
     const auto [h_min, h_max] = std::minmax_element(h.begin(), h.end());
     if (*h_min == *h_max) return;  // no pair of unequal h: the narrow lists are complete
-    const std::size_t blocks = std::min<std::size_t>(n, static_cast<std::size_t>(detail::max_threads()));
+    const std::size_t blocks =
+        std::min<std::size_t>(n, static_cast<std::size_t>(detail::max_threads()));
     const std::uint32_t largest_difference = largest_difference_;
     // narrow_length_[j]: j's narrow codes (the whole list, until the merge)
     narrow_length_.resize(n);
@@ -416,7 +425,7 @@ class CellList {
       narrow_length_[j] = static_cast<std::uint32_t>(lists_.offsets[j + 1] - lists_.offsets[j]);
     }
     constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-    block_count_.assign(blocks * n, 0);  // block_count_[b n + i]: codes of i from block b
+    block_count_.assign(blocks * n, 0);    // block_count_[b n + i]: codes of i from block b
     last_entry_.assign(blocks * n, none);  // last_entry_[b n + i]: the last j block b gave i
     std::uint64_t total_entries = 0;
     HVSPH_PRAGMA(omp parallel for schedule(static, 1) reduction(+ : total_entries))
@@ -478,7 +487,8 @@ class CellList {
         const auto jj = static_cast<std::uint32_t>(j);
         for (const std::uint32_t i : narrow_list(j, narrow_length_[j], buffer)) {
           if (h[j] > h[i]) {
-            std::uint16_t* const out = lists_.codes.data() + lists_.offsets[i] + narrow_length_[i] + slot[i];
+            std::uint16_t* const out =
+                lists_.codes.data() + lists_.offsets[i] + narrow_length_[i] + slot[i];
             slot[i] += static_cast<std::uint32_t>(
                 neighbour_codes::put(out, jj, last[i], last[i] == none, largest_difference) - out);
             last[i] = jj;
@@ -491,7 +501,8 @@ class CellList {
   //! The cell of a particle (every particle lies inside the grid; clamped against round-off).
   Coordinates cell_coordinates(const Vector& p) const {
     Coordinates c{};
-    for (int d = 0; d < D::dims; ++d) c[d] = std::clamp<std::int64_t>(cell_index(p[d], d), 0, extent_[d] - 1);
+    for (int d = 0; d < D::dims; ++d)
+      c[d] = std::clamp<std::int64_t>(cell_index(p[d], d), 0, extent_[d] - 1);
     return c;
   }
 
@@ -558,13 +569,13 @@ class CellList {
   std::vector<std::uint32_t> cell_start_;
   std::vector<std::uint32_t> order_;
   std::array<std::vector<double>, D::dims> sorted_x_;  //!< x in cell order, by coordinate
-  std::vector<double> sorted_h_;  //!< h in cell order
+  std::vector<double> sorted_h_;                       //!< h in cell order
   std::vector<std::vector<std::uint16_t>> buffers_;  //!< spill buffers, one per block (rarely used)
   std::vector<std::vector<std::uint32_t>> scratch_;  //!< one particle's neighbours, per block
   std::vector<std::uint64_t> last_block_total_;      //!< each block's count in the last build
   std::vector<std::uint32_t> narrow_length_;  //!< codes of each narrow list (merge_transpose)
-  std::vector<std::uint32_t> block_count_;  //!< per block and particle (merge_transpose)
-  std::vector<std::uint32_t> last_entry_;   //!< per block and particle (merge_transpose)
+  std::vector<std::uint32_t> block_count_;    //!< per block and particle (merge_transpose)
+  std::vector<std::uint32_t> last_entry_;     //!< per block and particle (merge_transpose)
   std::uint32_t largest_difference_ = neighbour_codes::largest_difference;
   bool pairs_once_ = false;
   IndexReach reach_;

@@ -24,7 +24,7 @@ namespace neighbour_codes {
 inline constexpr std::uint16_t escape = 0;
 inline constexpr std::uint32_t bias = 0x8000;
 inline constexpr std::uint32_t largest_difference = bias - 1;  //!< the largest |d| a code holds
-inline constexpr std::size_t escape_size = 3;  //!< codes of an escaped index
+inline constexpr std::size_t escape_size = 3;                  //!< codes of an escaped index
 
 //! Whether the difference d = j - previous (modulo 2^32) has |d| ≤ limit; `limit` is at most
 //! largest_difference in every function here (CellList checks its own).
@@ -116,7 +116,8 @@ inline bool no_escape_in_eight(const std::uint16_t* codes) {
 
 //! Decodes the codes [begin, end) into out (room for end - begin indices); returns the end of
 //! what it wrote. Eight codes at a time (SSE2) or four (elsewhere) while none is an escape.
-inline std::uint32_t* decode(const std::uint16_t* begin, const std::uint16_t* end, std::uint32_t* out) {
+inline std::uint32_t* decode(const std::uint16_t* begin, const std::uint16_t* end,
+                             std::uint32_t* out) {
   const std::uint16_t* next = begin;
   std::uint32_t j = 0;
   while (next != end) {
@@ -163,7 +164,8 @@ class Iterator {
   using iterator_concept = std::input_iterator_tag;
 
   Iterator() = default;
-  Iterator(const std::uint16_t* begin, const std::uint16_t* end) : next_(begin), end_(end), done_(false) {
+  Iterator(const std::uint16_t* begin, const std::uint16_t* end)
+      : next_(begin), end_(end), done_(false) {
     advance();
   }
   std::uint32_t operator*() const { return j_; }

@@ -202,7 +202,7 @@ struct Body {
 //! The geometries bodies can be built in: RZ (Axisymmetric) and 3D (Space), both with the
 //! impact axis z as coordinate 0.
 template <class D>
-concept BodyDimension = Dimension<D> && (std::same_as<D, Axisymmetric> || std::same_as<D, Space>);
+concept BodyDimension = Dimension<D> &&(std::same_as<D, Axisymmetric> || std::same_as<D, Space>);
 
 namespace detail {
 
@@ -291,8 +291,10 @@ std::string body_text(const Body<S>& body) {
 //! Distance of a position from the impact axis z (coordinate 0): |r| in RZ, √(x² + y²) in 3D.
 template <BodyDimension D>
 double axis_distance(const typename D::Vector& x) {
-  if constexpr (std::same_as<D, Axisymmetric>) return std::abs(x[Axisymmetric::radial]);
-  else return std::sqrt(x[1] * x[1] + x[2] * x[2]);
+  if constexpr (std::same_as<D, Axisymmetric>)
+    return std::abs(x[Axisymmetric::radial]);
+  else
+    return std::sqrt(x[1] * x[1] + x[2] * x[2]);
 }
 
 //! "(z, r) = (0.1, 0.3)" in RZ, "(z, x, y) = (0.1, 0.3, -0.1)" in 3D.
@@ -356,11 +358,10 @@ void add_bodies(Particles<D>& particles, double spacing, const Body<S>&... bodie
     for (std::size_t i = 0; i < j; ++i) {
       const Extent &a = extents[i], &b = extents[j];
       const double lo = std::max(a.z, b.z), hi = std::min(a.front, b.front);
-      detail::require(!(lo < hi), "add_bodies",
-                      "body " + std::to_string(j) + " (" + b.text + ")",
-                      "disjoint from body " + std::to_string(i) + " (" + a.text + ")",
-                      "the overlap z in [" + detail::to_text(lo) + ", " + detail::to_text(hi) +
-                          "]");
+      detail::require(
+          !(lo < hi), "add_bodies", "body " + std::to_string(j) + " (" + b.text + ")",
+          "disjoint from body " + std::to_string(i) + " (" + a.text + ")",
+          "the overlap z in [" + detail::to_text(lo) + ", " + detail::to_text(hi) + "]");
     }
   }
   (add_body(particles, bodies, spacing), ...);
@@ -395,10 +396,9 @@ inline ImpactBodies impact_bodies(const ProjectileShape& projectile, const Plate
   detail::require_positive(where, "velocity", velocity);
   projectile.validate(spacing);
   plate.validate(spacing);
-  ImpactBodies bodies{
-      Body<ProjectileShape>{projectile, -g - projectile.axial_extent(), projectile_material.rho0,
-                            velocity, 0.0, 0},
-      Body<Plate>{plate, 0.0, plate_material.rho0, 0.0, 0.0, 1}};
+  ImpactBodies bodies{Body<ProjectileShape>{projectile, -g - projectile.axial_extent(),
+                                            projectile_material.rho0, velocity, 0.0, 0},
+                      Body<Plate>{plate, 0.0, plate_material.rho0, 0.0, 0.0, 1}};
   bodies.projectile.validate(spacing);
   bodies.plate.validate(spacing);
   return bodies;

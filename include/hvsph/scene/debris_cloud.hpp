@@ -25,10 +25,10 @@ struct DebrisCloud {
   double diameter = 9.6;                    //!< projectile diameter
   double length = 0.0;                      //!< cylinder length (rod, disk); unused for a sphere
   double plate_thickness = 0.8;
-  double plate_radius = 0.0;                //!< 0: the default, see resolved_plate_radius()
+  double plate_radius = 0.0;  //!< 0: the default, see resolved_plate_radius()
   double velocity = 6.68;
-  double t_end = 7.2;                       //!< after first contact
-  double spacing = 0.2;                     //!< lattice spacing (the seed's particle size)
+  double t_end = 7.2;    //!< after first contact
+  double spacing = 0.2;  //!< lattice spacing (the seed's particle size)
   std::string projectile_material = "al2024-t4";
   std::string plate_material = "al6061-t6";
 
@@ -150,13 +150,13 @@ inline const DebrisCloudCase& debris_cloud_case(const std::string& name) {
 //! What a debris-cloud run measured.
 template <Dimension D>
 struct DebrisCloudResult {
-  CloudVelocities velocities;            //!< u_c1, u_c2, u_c4 and the mass centres
-  std::vector<CloudPoints> samples;      //!< points over the fitting window
+  CloudVelocities velocities;        //!< u_c1, u_c2, u_c4 and the mass centres
+  std::vector<CloudPoints> samples;  //!< points over the fitting window
   Budget<D> initial, final;
   std::size_t particles = 0;
   std::size_t steps = 0;
   double wall_seconds = 0.0;
-  double fit_from = 0.0;                 //!< the fitting window [fit_from, t_end] after contact
+  double fit_from = 0.0;  //!< the fitting window [fit_from, t_end] after contact
 };
 
 //! Solver settings of the debris clouds: the defaults with η = 1.3 (about 21 neighbours in 2D,
@@ -192,9 +192,8 @@ DebrisCloudResult<D> simulate_debris_cloud(const DebrisCloud& scene, int snapsho
       impact_scene<D>(scene.shape(), Plate{scene.plate_thickness, scene.resolved_plate_radius()},
                       scene.velocity, projectile, plate, scene.spacing, gap);
   const auto start = std::chrono::steady_clock::now();
-  Solver<D, CubicBSpline, I, MieGruneisen> solver(std::move(particles),
-                                                  {projectile.eos(), plate.eos()}, interaction,
-                                                  settings);
+  Solver<D, CubicBSpline, I, MieGruneisen> solver(
+      std::move(particles), {projectile.eos(), plate.eos()}, interaction, settings);
   const double contact = gap / scene.velocity;
   DebrisCloudResult<D> result;
   result.initial = solver.budget();

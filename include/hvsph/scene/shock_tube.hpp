@@ -20,13 +20,14 @@ struct ShockTube {
   GasState right{0.125, 0.0, 0.1};
   double gamma_left = 1.4;
   double gamma_right = 1.4;
-  double x0 = 0.5;          //!< initial discontinuity
-  double domain_lo = 0.0;   //!< the region that is analysed (A)
-  double domain_hi = 1.0;   //!< (B)
+  double x0 = 0.5;         //!< initial discontinuity
+  double domain_lo = 0.0;  //!< the region that is analysed (A)
+  double domain_hi = 1.0;  //!< (B)
   double t_end = 0.2;
-  int particles = 1000;     //!< equal-mass particles inside [A, B] at t = 0
+  int particles = 1000;  //!< equal-mass particles inside [A, B] at t = 0
   //! Width of the logistic ramp of p and u about x0, in units of the coarser particle spacing;
-  //! ρ stays sharp. 0.75 tames the start-up error of the sharp pressure jump (docs/accuracy-cost.md).
+  //! ρ stays sharp. 0.75 tames the start-up error of the sharp pressure jump
+  //! (docs/accuracy-cost.md).
   double pressure_ramp = 0.75;
 
   //! Throws naming the first bad parameter.
@@ -43,8 +44,8 @@ struct ShockTube {
     detail::require(std::isfinite(gamma_right) && gamma_right > 1.0, where, "gamma_right", "> 1",
                     gamma_right);
     detail::require(std::isfinite(domain_lo) && std::isfinite(domain_hi) && domain_lo < domain_hi,
-                    where, "domain", "an interval A < B", std::to_string(domain_lo) + "," +
-                    std::to_string(domain_hi));
+                    where, "domain", "an interval A < B",
+                    std::to_string(domain_lo) + "," + std::to_string(domain_hi));
     detail::require(x0 > domain_lo && x0 < domain_hi, where, "x0", "inside the domain", x0);
     detail::require_positive(where, "t_end", t_end);
     detail::require(particles >= 20, where, "particles", ">= 20", particles);
@@ -69,8 +70,7 @@ struct ShockTube {
     const ExactRiemann solution = exact();
     const auto reach = [&](const GasState& s, double gamma, double rho_star) {
       const double c = std::sqrt(gamma * s.p / s.rho);
-      const double c_star =
-          rho_star > 0.0 ? std::sqrt(gamma * solution.p_star() / rho_star) : 0.0;
+      const double c_star = rho_star > 0.0 ? std::sqrt(gamma * solution.p_star() / rho_star) : 0.0;
       return std::max(std::abs(s.u) + c, std::abs(solution.u_star()) + c_star) * t_end;
     };
     return {reach(left, gamma_left, solution.rho_star_left()) + margin_left,

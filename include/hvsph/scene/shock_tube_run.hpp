@@ -89,10 +89,10 @@ ShockTubeResult shock_tube_result(const ShockTube& tube, const SolverT& solver,
   r.l1_rho_left_wave = part(tube.domain_lo, m1);
   r.l1_rho_contact = part(m1, m2);
   r.l1_rho_right_wave = part(m2, tube.domain_hi);
-  r.l1_u = l1_error(x_all, u_all, tube.domain_lo, tube.domain_hi,
-                    [&](double x) { return at(x).u; });
-  r.l1_p = l1_error(x_all, p_all, tube.domain_lo, tube.domain_hi,
-                    [&](double x) { return at(x).p; });
+  r.l1_u =
+      l1_error(x_all, u_all, tube.domain_lo, tube.domain_hi, [&](double x) { return at(x).u; });
+  r.l1_p =
+      l1_error(x_all, p_all, tube.domain_lo, tube.domain_hi, [&](double x) { return at(x).p; });
   return r;
 }
 
