@@ -7,6 +7,7 @@
 #include "support.hpp"
 
 #include <hvsph/boundary/reflecting_wall.hpp>
+#include <hvsph/effects/constant_acceleration.hpp>
 #include <hvsph/dimension/axisymmetric.hpp>
 #include <hvsph/dimension/cartesian.hpp>
 #include <hvsph/eos/ideal_gas.hpp>
@@ -127,4 +128,11 @@ TEST_CASE("the RZ axis mirror and the held layers are a solver's own boundaries"
   static_assert(std::is_same_v<Planar::BoundaryList, hvsph::Boundaries<hvsph::HeldLayers, Wall>>);
   static_assert(!SolverOf<hvsph::Riemann>::Evaluator::has_ghosts);
   static_assert(Planar::Evaluator::has_ghosts && !Planar::Evaluator::symmetric_pass);
+  // the README's example: options in any order, each kind once
+  using Column = hvsph::Solver<Line, hvsph::CubicBSpline, hvsph::Riemann, hvsph::IdealGas,
+                               hvsph::Effects<hvsph::ConstantAcceleration<Line>>,
+                               hvsph::Boundaries<Wall>, hvsph::SspRk3>;
+  static_assert(std::is_same_v<Column::TimeIntegration, hvsph::SspRk3>);
+  static_assert(std::is_same_v<Column::Search, hvsph::CellList<Line>>);
+  static_assert(std::is_same_v<Column::BoundaryList, hvsph::Boundaries<hvsph::HeldLayers, Wall>>);
 }

@@ -3,7 +3,8 @@
 // independently (brute-force neighbours, interaction.rate() per directed pair), for every scheme
 // without gradients, with CellList (each pair listed once) and with BruteForceSearch (both
 // entries, the later ones taken); Riemann2 (both entries, gradients) agrees between the two
-// searches. Momentum is exchanged pair by pair, so Σ m dv/dt vanishes to round-off.
+// searches. Momentum is exchanged pair by pair, so Σ m dv/dt vanishes to round-off. The rate
+// evaluator, used on its own, gives the solver's rates bit for bit.
 #include <doctest/doctest.h>
 
 #include <hvsph/hvsph.hpp>
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -188,4 +190,26 @@ TEST_CASE("Riemann2: the symmetric gradient pass is exact for linear fields (1D,
   check_linear_fields_exact<hvsph::Line, hvsph::BruteForceSearch<hvsph::Line>>(200);
   check_linear_fields_exact<hvsph::Space, hvsph::CellList<hvsph::Space>>(8);
   check_linear_fields_exact<hvsph::Space, hvsph::BruteForceSearch<hvsph::Space>>(8);
+}
+
+TEST_CASE("the rate evaluator on its own gives the solver's rates, bit for bit") {
+  using D = hvsph::Space;
+  using I = hvsph::Riemann2;
+  using Evaluator =
+      hvsph::RateEvaluator<D, hvsph::CubicBSpline, I, hvsph::IdealGas, hvsph::CellList<D>,
+                           hvsph::Boundaries<hvsph::HeldLayers>, hvsph::Effects<>>;
+  hvsph::Solver<D, hvsph::CubicBSpline, I, hvsph::IdealGas> solver(lattice<D>(6, 11),
+                                                                   {hvsph::IdealGas(1.4)});
+  static_assert(std::is_same_v<decltype(solver)::Evaluator, Evaluator>);
+  hvsph::Particles<D> p = solver.particles();  // (in the solver's memory order)
+  Evaluator f(I{}, solver.settings().eta, {}, {});
+  const hvsph::Rates<D>& mine = f.evaluate(p, {hvsph::IdealGas(1.4)});
+  const hvsph::Rates<D>& theirs = solver.evaluate_rates();
+  bool same = mine.drho.size() == theirs.drho.size();
+  for (std::size_t i = 0; same && i < p.size(); ++i) {
+    same =
+        mine.drho[i] == theirs.drho[i] && mine.dv[i] == theirs.dv[i] && mine.de[i] == theirs.de[i];
+  }
+  CHECK(same);
+  CHECK(f.pair_count() == solver.pair_count());
 }

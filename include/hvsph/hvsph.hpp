@@ -42,6 +42,7 @@
 #include "hvsph/evaluation/time_step_votes.hpp"
 #include "hvsph/evaluation/rate_evaluator.hpp"
 #include "hvsph/integrator/integrator.hpp"
+#include "hvsph/integrator/explicit_stages.hpp"
 #include "hvsph/integrator/ssp_rk2.hpp"
 #include "hvsph/integrator/ssp_rk3.hpp"
 #include "hvsph/integrator/leapfrog.hpp"

@@ -1,33 +1,25 @@
 #pragma once
 #include <cstddef>
 
+#include "hvsph/integrator/explicit_stages.hpp"
+
 namespace hvsph {
 
 //! Strong-stability-preserving Runge-Kutta of third order (Shu & Osher 1988, J Comput Phys 77,
 //! eq. 2.18): y1 = y^n + dt f(y^n), y2 = ¾ y^n + ¼ (y1 + dt f(y1)),
 //! y^{n+1} = ⅓ y^n + ⅔ (y2 + dt f(y2)). Three evaluations a step; stable to the same Courant
 //! number as forward Euler (SSP coefficient 1), third order in time.
-struct SspRk3 {
+struct SspRk3 : EvaluatesEveryStep {
   static const char* name() { return "ssp_rk3"; }
   static constexpr int evaluations_per_step = 3;
 
   template <class C>
-  void begin_step(C& c) {
-    c.evaluate();
-  }
-
-  template <class C>
   void advance(C& c, double dt) {
+    forward_euler_stage(c, dt);
+    c.evaluate();
     auto& p = c.particles();
     const auto& r = c.rates();
     const auto& y0 = c.start();
-    c.stage(1, [&](std::size_t i) {
-      p.x[i] += dt * p.v[i];
-      p.v[i] += dt * r.dv[i];
-      p.rho[i] += dt * r.drho[i];
-      p.e[i] += dt * r.de[i];
-    });
-    c.evaluate();
     c.stage(2, [&](std::size_t i) {
       p.x[i] = 0.75 * y0.x[i] + 0.25 * (p.x[i] + dt * p.v[i]);
       p.v[i] = 0.75 * y0.v[i] + 0.25 * (p.v[i] + dt * r.dv[i]);
@@ -43,11 +35,6 @@ struct SspRk3 {
       p.e[i] = third * y0.e[i] + two_thirds * (p.e[i] + dt * r.de[i]);
     });
   }
-
-  void reset() {}
-  bool holds_evaluation() const { return false; }
-  template <class P>
-  void adopt_evaluation(const P&) {}
 };
 
 }  // namespace hvsph
