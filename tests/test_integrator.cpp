@@ -177,7 +177,8 @@ TEST_CASE("the leapfrog's saved evaluation moves with the particles when they ar
 }
 
 TEST_CASE("SSP-RK3 is third order in time on the smooth acoustic pulse") {
-  const auto [e1, e2, e4] = step_errors<hvsph::Riemann>(Integrator::ssp_rk3);
+  const std::array<double, 3> e = step_errors<hvsph::Riemann>(Integrator::ssp_rk3);
+  const double e1 = e[0], e2 = e[1], e4 = e[2];  // (not a structured binding: CAPTURE's lambda)
   CAPTURE(e1);
   CAPTURE(e2);
   CAPTURE(e4);
