@@ -48,11 +48,6 @@ struct TimeStepInfo {
 struct TimeStepVote {
   double dt = std::numeric_limits<double>::infinity();
   std::size_t particle = 0;
-
-  //! Keeps the smaller of the two votes (the earlier one on a tie).
-  void take(const TimeStepVote& other) {
-    if (other.dt < dt) *this = other;
-  }
 };
 
 }  // namespace hvsph

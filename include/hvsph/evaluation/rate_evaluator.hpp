@@ -25,6 +25,8 @@ namespace hvsph {
 namespace detail {
 template <class D>
 struct NoGeometricSum {};
+//! The ghosts of a solver without mirror boundaries: none, and no storage.
+struct NoGhosts {};
 template <class D>
 struct GeometricSumOf {
   using type = NoGeometricSum<D>;
@@ -449,8 +451,7 @@ class RateEvaluator {
   std::vector<double> kernel_mass_, pair_weight_;   //!< RZ only: planar mass, pair weight
   std::vector<Vector> grad_p_;                      //!< ∇p (gradient pass)
   std::vector<SymmetricMatrix> strain_rate_;        //!< ½(∇v + ∇vᵀ) (gradient pass)
-  [[no_unique_address]] std::conditional_t<has_ghosts, MirrorGhosts<D, Bounds>,
-                                           detail::NoGeometricSum<D>>
+  [[no_unique_address]] std::conditional_t<has_ghosts, MirrorGhosts<D, Bounds>, detail::NoGhosts>
       ghosts_;
 };
 
