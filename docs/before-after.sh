@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Before/after speed of a change, as issue 17 asked for it: bench_pair_loops and bench_step of
-# commit BEFORE (default: the parent of the restructuring, 235666e) and of the working tree,
+# commit BEFORE (default: 9f85a0d, the tree before issue 17's work) and of the working tree,
 # each benchmark of FILTER_PAIR / FILTER_STEP run alternately ROUNDS times (before, after,
 # before, ...), seconds apart, so that both sides sample the same minutes of a machine whose
 # speed drifts by 10-15 % over minutes (docs/performance-notes.md); prints after/before of the
@@ -10,7 +10,7 @@
 # that docs/performance.md, "Issue 17: before and after", reports.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-before=${1:-235666e}
+before=${1:-9f85a0d}
 rounds=${2:-6}
 out=${OUT:-build/before-after/json}
 tree=build/before-after/tree
