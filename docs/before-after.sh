@@ -6,10 +6,38 @@
 # speed drifts by 10-15 % over minutes (docs/performance-notes.md); prints after/before of the
 # items per second, the median over the rounds, per benchmark. On a quiet machine:
 #   bash docs/before-after.sh [BEFORE] [ROUNDS]
+#   bash docs/before-after.sh --table DIR   # only the tables, from the JSON of an earlier run
 # JSON in OUT (default build/before-after/json); docs/data/bench/before-after/ holds the run
-# that docs/performance.md, "Issue 17: before and after", reports.
+# that docs/performance.md, "Issue 17: before and after", reports (its tables are
+# `--table docs/data/bench/before-after`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+# tables DIR: after/before of the items per second, per benchmark the median over the rounds
+tables() {
+  python3 - "$1" <<'PY'
+import collections, glob, json, statistics, sys
+for file in ("bench_pair_loops", "bench_step"):
+    runs = collections.defaultdict(lambda: collections.defaultdict(dict))
+    for f in glob.glob(f"{sys.argv[1]}/*-{file}-*.json"):
+        base = f.rsplit("/", 1)[1][:-5]
+        side, rnd = base.split("-", 1)[0], int(base.rsplit("-", 1)[1])
+        for b in json.load(open(f))["benchmarks"]:
+            if b.get("items_per_second"):
+                runs[b["name"]][rnd][side] = b["items_per_second"]
+    ratios = []
+    print(f"| {file} | after/before (median) | range over rounds |\n|---|---|---|")
+    for name, rounds in sorted(runs.items()):
+        r = [d["after"] / d["before"] for d in rounds.values() if len(d) == 2]
+        ratios += r
+        print(f"| {name.replace('/manual_time', '')} | {statistics.median(r):.3f} | {min(r):.3f}-{max(r):.3f} |")
+    print(f"| all | {statistics.median(ratios):.3f} (geometric mean {statistics.geometric_mean(ratios):.3f}) | |\n")
+PY
+}
+if [[ "${1:-}" == "--table" ]]; then
+  tables "$2"
+  exit 0
+fi
 before=${1:-9f85a0d}
 rounds=${2:-6}
 out=${OUT:-build/before-after/json}
@@ -38,21 +66,4 @@ for r in $(seq 1 "$rounds"); do
       --benchmark_out_format=json >/dev/null
   done
 done
-python3 - "$out" <<'PY'
-import collections, glob, json, statistics, sys
-for file in ("bench_pair_loops", "bench_step"):
-    runs = collections.defaultdict(lambda: collections.defaultdict(dict))
-    for f in glob.glob(f"{sys.argv[1]}/*-{file}-*.json"):
-        base = f.rsplit("/", 1)[1][:-5]
-        side, rnd = base.split("-", 1)[0], int(base.rsplit("-", 1)[1])
-        for b in json.load(open(f))["benchmarks"]:
-            if b.get("items_per_second"):
-                runs[b["name"]][rnd][side] = b["items_per_second"]
-    ratios = []
-    print(f"| {file} | after/before (median) | range over rounds |\n|---|---|---|")
-    for name, rounds in sorted(runs.items()):
-        r = [d["after"] / d["before"] for d in rounds.values() if len(d) == 2]
-        ratios += r
-        print(f"| {name.replace('/manual_time', '')} | {statistics.median(r):.3f} | {min(r):.3f}-{max(r):.3f} |")
-    print(f"| all | {statistics.median(ratios):.3f} (geometric mean {statistics.geometric_mean(ratios):.3f}) | |\n")
-PY
+tables "$out"

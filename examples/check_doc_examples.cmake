@@ -131,11 +131,13 @@ elseif(MODE STREQUAL "custom_effect")
   # The listing of docs/architecture.md, "Adding an effect", is in the source verbatim.
   check_listing("//! Linear drag[^`]*struct FrictionHeating[^`]*" FrictionHeating)
   value_of(v "mean velocity" "mean velocity ${number} ")
-  value_of(exact "exp(-t/tau)" "exp\\(-t/tau\\) ${number}\\)")
   # SSP-RK2 at the effect's dt = τ/10 on dv/dt = -v/τ: the centre of mass's error is the
   # integrator's, about 1.8e-4 a step (20 steps)
   check_range("mean velocity" ${v} 0.1350 0.1365)
-  check_range("exp(-t/tau)" ${exact} 0.135335 0.135336)
+  # against the exact exp(-2): SSP-RK2's excess at dt = τ/10, (1 - h + h²/2)^20 / exp(-2) - 1
+  # with h = 1/10, is 3.60e-3
+  value_of(excess "excess over exp(-t/tau)" "excess ${number}\\)")
+  check_range("excess over exp(-t/tau) (SSP-RK2: 3.60e-3)" ${excess} 3.5e-3 3.7e-3)
   value_of(v "energy change" "energy change ${number}")
   check_range("energy change" ${v} 0 1e-3)
   value_of(steps "steps" "steps ${number},")

@@ -47,7 +47,8 @@ int main() {
   const hvsph::Budget<D> after = slab.budget();
   // the centre of mass slows as exp(-t/τ): the pair forces cancel in the sum
   const double velocity = after.momentum[0] / after.mass;
-  std::printf("mean velocity %.9f (exp(-t/tau) %.9f)\n", velocity, std::exp(-2.0));
+  std::printf("mean velocity %.9f (exp(-t/tau) %.9f, excess %.3e)\n", velocity, std::exp(-2.0),
+              velocity / std::exp(-2.0) - 1.0);
   std::printf("kinetic %.6f -> %.6f, internal %.6f -> %.6f\n", before.kinetic, after.kinetic,
               before.internal, after.internal);
   std::printf("energy change %.3e\n",

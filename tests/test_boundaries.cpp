@@ -44,8 +44,15 @@ TEST_CASE("gas at rest beside a reflecting wall stays at rest") {
   SolverOf<hvsph::Riemann, hvsph::Boundaries<Wall>> solver(
       gas(100, 0.0, false), {hvsph::IdealGas(1.4)}, {}, {}, {}, hvsph::Boundaries<Wall>{{Wall{}}});
   const hvsph::Rates<Line>& r = solver.evaluate_rates();
-  // the first ten particles (the rest reach the free surface at x = 1 within the run)
-  for (std::size_t i = 0; i < 10; ++i) CHECK(std::abs(r.dv[solver.particles().id[i]][0]) < 1e-12);
+  // the ten particles next to the wall (ids 0-9; the far ones feel the free surface at x = 1);
+  // the rates are in memory order
+  int checked = 0;
+  for (std::size_t i = 0; i < solver.particles().size(); ++i) {
+    if (solver.particles().id[i] >= 10) continue;
+    CHECK(std::abs(r.dv[i][0]) < 1e-12);
+    ++checked;
+  }
+  CHECK(checked == 10);
 }
 
 //! Density of the shocked gas next to the plane: the mean over the particles in x ∈ (0, 0.15).

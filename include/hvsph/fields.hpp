@@ -99,12 +99,9 @@ struct ParticlesWith : Particles<D> {
     Particles<D>::for_each_field(f);
     fields.for_each_field(f);
   }
-  void shrink_to_fit() {
-    for_each_field([](const char*, auto& field) { field.shrink_to_fit(); });
-  }
-  void permute(std::span<const std::uint32_t> order) {
-    for_each_field([&](const char*, auto& field) { permute_field(field, order); });
-  }
+  //! (Particles' members, over this store's longer field list.)
+  void shrink_to_fit() { shrink_fields(*this); }
+  void permute(std::span<const std::uint32_t> order) { permute_fields(*this, order); }
 };
 
 namespace detail {

@@ -30,6 +30,19 @@ void permute_field(std::vector<T>& field, std::span<const std::uint32_t> order) 
   }
 }
 
+//! Reorders every field of `p`'s field list (`for_each_field`) so that new index k holds old
+//! particle order[k]: Particles and the stores with declared fields (fields.hpp) alike.
+template <class P>
+void permute_fields(P& p, std::span<const std::uint32_t> order) {
+  p.for_each_field([&](const char*, auto& field) { permute_field(field, order); });
+}
+
+//! Gives back every field's room beyond its size.
+template <class P>
+void shrink_fields(P& p) {
+  p.for_each_field([](const char*, auto& field) { field.shrink_to_fit(); });
+}
+
 //! Structure-of-arrays particle storage: one array per field, index i is particle i.
 //! `id` remembers each particle's index at creation across the solver's reordering.
 template <Dimension D>
@@ -103,14 +116,10 @@ struct Particles {
   }
 
   //! Gives back every field's room beyond its size (what growing by add() leaves).
-  void shrink_to_fit() {
-    for_each_field([](const char*, auto& field) { field.shrink_to_fit(); });
-  }
+  void shrink_to_fit() { shrink_fields(*this); }
 
   //! Reorders every field so that new index k holds old particle order[k].
-  void permute(std::span<const std::uint32_t> order) {
-    for_each_field([&](const char*, auto& field) { permute_field(field, order); });
-  }
+  void permute(std::span<const std::uint32_t> order) { permute_fields(*this, order); }
 };
 
 }  // namespace hvsph

@@ -36,7 +36,6 @@ template <class... B>
 struct Boundaries {
   std::tuple<B...> list;
 
-  static constexpr std::size_t count = sizeof...(B);
   //! How many of them keep mirror ghosts.
   static constexpr std::size_t mirror_count = (std::size_t{B::mirrors} + ... + std::size_t{0});
 

@@ -17,7 +17,6 @@ namespace hvsph {
 //! past it, by a fingerprint of the particles (detail/fingerprint.hpp).
 struct Leapfrog {
   static const char* name() { return "leapfrog"; }
-  static constexpr int evaluations_per_step = 1;
 
   template <class C>
   void begin_step(C& c) {

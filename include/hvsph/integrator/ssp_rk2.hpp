@@ -9,7 +9,6 @@ namespace hvsph {
 //! eq. 2.15): y1 = y^n + dt f(y^n), y^{n+1} = ½ y^n + ½ (y1 + dt f(y1)). Two evaluations a step.
 struct SspRk2 : EvaluatesEveryStep {
   static const char* name() { return "ssp_rk2"; }
-  static constexpr int evaluations_per_step = 2;
 
   template <class C>
   void advance(C& c, double dt) {

@@ -11,7 +11,6 @@ namespace hvsph {
 //! number as forward Euler (SSP coefficient 1), third order in time.
 struct SspRk3 : EvaluatesEveryStep {
   static const char* name() { return "ssp_rk3"; }
-  static constexpr int evaluations_per_step = 3;
 
   template <class C>
   void advance(C& c, double dt) {
