@@ -85,7 +85,7 @@ TEST_CASE("named: every name once, each with a description, and the dispatch fin
   }
   CHECK(hvsph::joined_scheme_names() ==
         "standard, standard-no-heat-flux, riemann, riemann-kc, riemann2, riemann2-kc, "
-        "riemann-nc, riemann-kc-nc, riemann2-nc");
+        "riemann-nc, riemann-kc-nc, riemann2-nc, riemann-sum, riemann2-sum, riemann-hybrid-nc");
 }
 
 TEST_CASE("named: the variants' names say what they are") {
@@ -98,12 +98,15 @@ TEST_CASE("named: the variants' names say what they are") {
   CHECK(std::string(interaction_name<hvsph::RiemannNoCohesion>()) == "riemann-nc");
   CHECK(std::string(interaction_name<hvsph::RiemannKinematicNoCohesion>()) == "riemann-kc-nc");
   CHECK(std::string(interaction_name<hvsph::Riemann2NoCohesion>()) == "riemann2-nc");
+  CHECK(std::string(interaction_name<hvsph::RiemannSum>()) == "riemann-sum");
+  CHECK(std::string(interaction_name<hvsph::Riemann2Sum>()) == "riemann2-sum");
+  CHECK(std::string(interaction_name<hvsph::RiemannHybridNoCohesion>()) == "riemann-hybrid-nc");
 }
 
 TEST_CASE("named: an unknown name names the parameter, the value and the valid names") {
   CHECK(message_of("riemann-acoustic", "--interaction") ==
         "--interaction: unknown interaction 'riemann-acoustic' (known: standard, riemann, "
-        "riemann-kc, riemann2)");
+        "riemann-kc, riemann2, riemann-sum, riemann-hybrid-nc)");
   // A name of the table that the subset does not compile is unknown to it.
   CHECK(message_of("riemann-nc", "interaction.scheme")
             .starts_with("interaction.scheme: unknown interaction 'riemann-nc' (known: "));
@@ -117,12 +120,14 @@ TEST_CASE("named: every program's subset is drawn from the one table") {
   CHECK(names_of(hvsph::shock_tube_schemes()) == names_of_list<hvsph::ShockTubeInteractions>());
   CHECK(names_of(hvsph::plate_impact_schemes()) == names_of_list<hvsph::PlateImpactInteractions>());
   CHECK(names_of(hvsph::shock_tube_schemes()) ==
-        std::vector<std::string>{"standard", "riemann", "riemann-kc", "riemann2", "riemann2-kc"});
+        std::vector<std::string>{"standard", "riemann", "riemann-kc", "riemann2", "riemann2-kc",
+                                 "riemann-sum", "riemann2-sum"});
   CHECK(names_of(hvsph::plate_impact_schemes()) ==
-        std::vector<std::string>{"standard", "riemann", "riemann-kc", "riemann2"});
+        std::vector<std::string>{"standard", "riemann", "riemann-kc", "riemann2", "riemann-sum",
+                                 "riemann-hybrid-nc"});
   CHECK(names_of_list<hvsph::DebrisCloudInteractions>() ==
         std::vector<std::string>{"standard", "riemann-nc", "riemann-kc-nc", "riemann2-nc",
-                                 "riemann"});
+                                 "riemann", "riemann-hybrid-nc"});
   for (const hvsph::ShockTubeScheme& s : hvsph::shock_tube_schemes()) {
     CHECK(std::string(s.description) ==
           hvsph::with_interaction_named(s.name, []<class I>(const hvsph::NamedInteraction<I>& e) {

@@ -51,16 +51,19 @@ const Scheme& scheme_for(const Scene& s);
   X(hvsph::Line, hvsph::Standard<>, hvsph::IdealGas, "1d", "ideal-gas")         \
   X(hvsph::Line, hvsph::StandardNoHeatFlux, hvsph::IdealGas, "1d", "ideal-gas") \
   X(hvsph::Line, hvsph::Riemann, hvsph::IdealGas, "1d", "ideal-gas")            \
-  X(hvsph::Line, hvsph::Riemann2, hvsph::IdealGas, "1d", "ideal-gas")
-#define HVSPH_RUNNER_SCHEMES_RZ(X)                                                             \
-  X(hvsph::Axisymmetric, hvsph::Standard<>, hvsph::IdealGas, "rz", "ideal-gas")                \
-  X(hvsph::Axisymmetric, hvsph::StandardNoHeatFlux, hvsph::IdealGas, "rz", "ideal-gas")        \
-  X(hvsph::Axisymmetric, hvsph::Riemann, hvsph::IdealGas, "rz", "ideal-gas")                   \
-  X(hvsph::Axisymmetric, hvsph::Standard<>, hvsph::MieGruneisen, "rz", "mie-gruneisen")        \
-  X(hvsph::Axisymmetric, hvsph::RiemannNoCohesion, hvsph::MieGruneisen, "rz", "mie-gruneisen") \
-  X(hvsph::Axisymmetric, hvsph::Riemann2NoCohesion, hvsph::MieGruneisen, "rz", "mie-gruneisen")
-#define HVSPH_RUNNER_SCHEMES_3D(X)                                               \
-  X(hvsph::Space, hvsph::Standard<>, hvsph::IdealGas, "3d", "ideal-gas")         \
-  X(hvsph::Space, hvsph::Riemann, hvsph::IdealGas, "3d", "ideal-gas")            \
-  X(hvsph::Space, hvsph::Standard<>, hvsph::MieGruneisen, "3d", "mie-gruneisen") \
-  X(hvsph::Space, hvsph::RiemannNoCohesion, hvsph::MieGruneisen, "3d", "mie-gruneisen")
+  X(hvsph::Line, hvsph::Riemann2, hvsph::IdealGas, "1d", "ideal-gas")           \
+  X(hvsph::Line, hvsph::RiemannSum, hvsph::IdealGas, "1d", "ideal-gas")
+#define HVSPH_RUNNER_SCHEMES_RZ(X)                                                              \
+  X(hvsph::Axisymmetric, hvsph::Standard<>, hvsph::IdealGas, "rz", "ideal-gas")                 \
+  X(hvsph::Axisymmetric, hvsph::StandardNoHeatFlux, hvsph::IdealGas, "rz", "ideal-gas")         \
+  X(hvsph::Axisymmetric, hvsph::Riemann, hvsph::IdealGas, "rz", "ideal-gas")                    \
+  X(hvsph::Axisymmetric, hvsph::Standard<>, hvsph::MieGruneisen, "rz", "mie-gruneisen")         \
+  X(hvsph::Axisymmetric, hvsph::RiemannNoCohesion, hvsph::MieGruneisen, "rz", "mie-gruneisen")  \
+  X(hvsph::Axisymmetric, hvsph::Riemann2NoCohesion, hvsph::MieGruneisen, "rz", "mie-gruneisen") \
+  X(hvsph::Axisymmetric, hvsph::RiemannHybridNoCohesion, hvsph::MieGruneisen, "rz", "mie-gruneisen")
+#define HVSPH_RUNNER_SCHEMES_3D(X)                                                      \
+  X(hvsph::Space, hvsph::Standard<>, hvsph::IdealGas, "3d", "ideal-gas")                \
+  X(hvsph::Space, hvsph::Riemann, hvsph::IdealGas, "3d", "ideal-gas")                   \
+  X(hvsph::Space, hvsph::Standard<>, hvsph::MieGruneisen, "3d", "mie-gruneisen")        \
+  X(hvsph::Space, hvsph::RiemannNoCohesion, hvsph::MieGruneisen, "3d", "mie-gruneisen") \
+  X(hvsph::Space, hvsph::RiemannSum, hvsph::IdealGas, "3d", "ideal-gas")

@@ -22,6 +22,10 @@ struct IdealGas {
     return {(gamma - 1.0) * rho * e_pos, std::sqrt(gamma * (gamma - 1.0) * e_pos)};
   }
 
+  //! Slope of the shock velocity over the velocity jump in the strong-shock limit: the
+  //! Rankine-Hugoniot compression ρ2/ρ1 = (γ + 1)/(γ - 1) and mass conservation
+  //! ρ1 U_s = ρ2 (U_s - u_p) give U_s = (γ + 1)/2 u_p. For the two-shock contact solver.
+  double shock_slope() const { return 0.5 * (gamma + 1.0); }
   //! Specific internal energy of a state (ρ, p): e = p/((γ - 1) ρ).
   double internal_energy(double rho, double p) const { return p / ((gamma - 1.0) * rho); }
 };

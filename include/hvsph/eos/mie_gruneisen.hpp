@@ -72,6 +72,9 @@ struct MieGruneisen {
     return {std::max(p, fragmented ? 0.0 : p_min), std::sqrt(c2)};
   }
 
+  //! Slope s of the linear Hugoniot U_s = c0 + s u_p (seed eq. 18), for the two-shock contact
+  //! solver.
+  double shock_slope() const { return s; }
   //! Specific energy e_H on the Hugoniot at density ρ (seed eq. 18), for tests and set-up.
   double hugoniot_energy(double rho) const {
     const double eta = std::max(1.0 - rho0 / rho, 0.0);

@@ -13,6 +13,7 @@
 #include "hvsph/detail/openmp.hpp"
 #include "hvsph/detail/symmetric_matrix.hpp"
 #include "hvsph/effects/effect.hpp"
+#include "hvsph/evaluation/density_sum.hpp"
 #include "hvsph/evaluation/ghosts.hpp"
 #include "hvsph/evaluation/gradients.hpp"
 #include "hvsph/evaluation/pair_pass.hpp"
@@ -35,6 +36,22 @@ template <class D>
 requires D::has_geometric_sources struct GeometricSumOf<D> {
   using type = typename D::HoopSum;
 };
+//! Whether interaction I sets ρ by a kernel sum (I::DensityUpdate::summation).
+template <class I>
+constexpr bool sums_density() {
+  if constexpr (requires { I::DensityUpdate::summation; })
+    return I::DensityUpdate::summation;
+  else
+    return false;
+}
+//! Whether interaction I's contact solver reads the materials' shock slopes.
+template <class I>
+constexpr bool needs_shock_slope() {
+  if constexpr (requires { I::needs_shock_slope; })
+    return I::needs_shock_slope;
+  else
+    return false;
+}
 }  // namespace detail
 
 //! What a geometry with source terms accumulates over a particle's pairs (nothing otherwise).
@@ -58,7 +75,10 @@ class RateEvaluator {
   using SymmetricMatrix = detail::PackedSymmetric<D::dims>;
   using State = typename I::template State<D>;
   using Dim = D;
+  using KernelType = K;
   using Interaction = I;
+  //! Whether ρ comes from the kernel sum (evaluation/density_sum.hpp) rather than a rate alone.
+  static constexpr bool sums_density = detail::sums_density<I>();
 
   //! Whether any boundary keeps ghost images (the RZ axis, a reflecting wall).
   static constexpr bool has_ghosts = Bounds::mirror_count > 0;
@@ -77,7 +97,9 @@ class RateEvaluator {
       : interaction_(interaction),
         eta_(eta),
         boundaries_(std::move(boundaries)),
-        effects_(std::move(effects)) {}
+        effects_(std::move(effects)) {
+    if constexpr (sums_density) lattice_sum_ = lattice_kernel_sum<K, D::dims>(eta);
+  }
 
   const I& interaction() const { return interaction_; }
   const Bounds& boundaries() const { return boundaries_; }
@@ -110,15 +132,22 @@ class RateEvaluator {
     }
     particles_ = &p;
     update_kernel_factors();
+    if constexpr (sums_density) {
+      DensitySumPass<RateEvaluator>::run(*this, p, interaction_.density, lattice_sum_, density_sum_,
+                                         shepard_sum_, summed_);
+    }
     pressure_.resize(n);
     sound_speed_.resize(n);
     inverse_density_.resize(n);
+    if constexpr (detail::needs_shock_slope<I>()) shock_slope_.resize(n);
     HVSPH_PARALLEL_FOR
     for (std::size_t i = 0; i < n; ++i) {
-      const EosState s = materials[p.material[i]].state(p.rho[i], p.e[i]);
+      const E& material = materials[p.material[i]];
+      const EosState s = material.state(p.rho[i], p.e[i]);
       pressure_[i] = s.pressure;
       sound_speed_[i] = s.sound_speed;
       inverse_density_[i] = 1.0 / p.rho[i];
+      if constexpr (detail::needs_shock_slope<I>()) shock_slope_[i] = material.shock_slope();
     }
     if constexpr (I::needs_gradients) compute_gradients();
     rates_.resize(n);
@@ -126,6 +155,12 @@ class RateEvaluator {
       accumulate_each_pair_once();
     } else {
       accumulate_per_particle();
+    }
+    if constexpr (sums_density) {  // ρ of a summed particle is the sum's, not integrated
+      HVSPH_PARALLEL_FOR
+      for (std::size_t i = 0; i < n; ++i) {
+        if (summed_[i]) rates_.drho[i] = 0.0;
+      }
     }
     effects_.add_rates(p, rates_);
     boundaries_.constrain_rates(p, rates_);
@@ -167,6 +202,11 @@ class RateEvaluator {
     return order;
   }
 
+  //! The lattice sum S(η) that the summation density divides by (sums_density only).
+  double lattice_sum() const { return lattice_sum_; }
+  //! Whether the last evaluation set particle i's ρ by the kernel sum (sums_density only).
+  const std::vector<std::uint8_t>& summed() const { return summed_; }
+
   //! The gradients of the last evaluation (interactions with a gradient pass only).
   const std::vector<Vector>& pressure_gradients() const { return grad_p_; }
   const std::vector<SymmetricMatrix>& strain_rates() const { return strain_rate_; }
@@ -183,6 +223,7 @@ class RateEvaluator {
   std::size_t memory_bytes() const {
     const auto bytes = [](const auto& v) { return detail::capacity_bytes(v); };
     std::size_t total = bytes(rates_.drho) + bytes(rates_.dv) + bytes(rates_.de);
+    total += bytes(density_sum_) + bytes(shepard_sum_) + bytes(summed_) + bytes(shock_slope_);
     total += bytes(pressure_) + bytes(sound_speed_) + bytes(signal_) + bytes(grad_p_) +
              bytes(strain_rate_) + bytes(inverse_density_) + bytes(inverse_h_) +
              bytes(gradient_scale_) + bytes(kernel_mass_) + bytes(pair_weight_);
@@ -203,6 +244,7 @@ class RateEvaluator {
 
  private:
   friend struct GradientPass<RateEvaluator>;
+  friend struct DensitySumPass<RateEvaluator>;
 
   void update_smoothing_lengths(Particles<D>& p) const {
     const std::size_t n = p.size();
@@ -285,6 +327,7 @@ class RateEvaluator {
     s.e = p.e[i];
     s.p = pressure_[i];
     s.c = sound_speed_[i];
+    if constexpr (detail::needs_shock_slope<I>()) s.shock_slope = shock_slope_[i];
     if constexpr (I::needs_gradients) {
       s.grad_p = grad_p_[i];
       s.strain_rate = detail::unpack<D::dims>(strain_rate_[i]);
@@ -341,8 +384,9 @@ class RateEvaluator {
     g.h_ij = 0.5 * (particles().h[i] + search_smoothing()[j]);
     // Mean of the two kernels' slopes (Hernquist & Katz 1989, ApJS 70, eq. 2.10): symmetric in
     // (i, j), so momentum and energy are conserved pair by pair.
-    g.dwdr = 0.5 * (gradient_scale_[i] * K::shape_slope(g.r * inverse_h_[i]) +
-                    gradient_scale_[j] * K::shape_slope(g.r * inverse_h_[j]));
+    g.dwdr_i = gradient_scale_[i] * K::shape_slope(g.r * inverse_h_[i]);
+    g.dwdr_j = gradient_scale_[j] * K::shape_slope(g.r * inverse_h_[j]);
+    g.dwdr = 0.5 * (g.dwdr_i + g.dwdr_j);
     return true;
   }
 
@@ -447,6 +491,10 @@ class RateEvaluator {
   Rates<D> rates_;
   std::vector<double> pressure_, sound_speed_, signal_;
   std::vector<double> inverse_density_;             //!< 1/ρ of each particle
+  std::vector<double> shock_slope_;                 //!< two-shock solvers: the EOS's A
+  double lattice_sum_ = 1.0;                        //!< sums_density: S(η)
+  std::vector<double> density_sum_, shepard_sum_;   //!< sums_density: the pass's sums
+  std::vector<std::uint8_t> summed_;                //!< sums_density: ρ set by the sum
   std::vector<double> inverse_h_, gradient_scale_;  //!< per neighbour index (update_kernel_factors)
   std::vector<double> kernel_mass_, pair_weight_;   //!< RZ only: planar mass, pair weight
   std::vector<Vector> grad_p_;                      //!< ∇p (gradient pass)

@@ -34,7 +34,9 @@ struct NamedInteraction {
 
 //! The name table, each type once and each name once (tested). Names of the variants:
 //! `2` limited linear reconstruction, `-kc` the kinematic continuity of seed eq. (4), `-nc` no
-//! contact cohesion (p* ≥ min(p_i, p_j), NoContactCohesion).
+//! contact cohesion (p* ≥ min(p_i, p_j), NoContactCohesion), `-sum` summation density and
+//! `-hybrid` the hybrid density, each with the two-shock solver and the compatible energy flux
+//! (interaction/density_update.hpp, contact_solver.hpp, energy_flux.hpp).
 inline constexpr std::tuple named_interactions{
     NamedInteraction<Standard<>>{
         "standard",
@@ -53,6 +55,16 @@ inline constexpr std::tuple named_interactions{
     NamedInteraction<RiemannKinematicNoCohesion>{"riemann-kc-nc",
                                                  "riemann-kc with p* >= min(p_i, p_j)"},
     NamedInteraction<Riemann2NoCohesion>{"riemann2-nc", "riemann2 with p* >= min(p_i, p_j)"},
+    NamedInteraction<RiemannSum>{
+        "riemann-sum",
+        "riemann with summation density, the two-shock solver and the compatible energy flux "
+        "(gases)"},
+    NamedInteraction<Riemann2Sum>{"riemann2-sum",
+                                  "riemann-sum with limited linear reconstruction (gases)"},
+    NamedInteraction<RiemannHybridNoCohesion>{
+        "riemann-hybrid-nc",
+        "riemann-sum with the hybrid density (continuity near surfaces) and p* >= min(p_i, p_j) "
+        "(solids)"},
 };
 
 //! A list of named interaction types: the subset of the table a program compiles, in the order

@@ -2,6 +2,7 @@
 #include <Eigen/Core>
 #include <concepts>
 #include <limits>
+#include <utility>
 
 #include "hvsph/concepts.hpp"
 
@@ -21,6 +22,9 @@ struct PairState {
   //! 1/ρ, which the solver computes once per particle and evaluation, so that a pair takes no
   //! division for it; NaN until set, so that a state built without it cannot go unnoticed.
   double inverse_rho = std::numeric_limits<double>::quiet_NaN();
+  //! The material's shock slope A (EOS shock_slope()), set only for interactions whose contact
+  //! solver reads it (`I::needs_shock_slope`).
+  double shock_slope = 0.0;
 };
 
 //! PairState plus the limited-reconstruction gradients that second-order interactions need.
@@ -41,6 +45,10 @@ struct PairGeometry {
   double r;                 //!< |x_j - x_i| > 0
   double dwdr;              //!< symmetrised kernel slope ½(W'(r, h_i) + W'(r, h_j)) ≤ 0
   double h_ij;              //!< ½(h_i + h_j)
+  //! The two slopes W'(r, h_i) and W'(r, h_j) of which dwdr is the mean, for interactions whose
+  //! continuity is the derivative of i's own kernel sum; NaN until set.
+  double dwdr_i = std::numeric_limits<double>::quiet_NaN();
+  double dwdr_j = std::numeric_limits<double>::quiet_NaN();
 };
 
 //! Contribution of neighbour j to the rates of particle i.
@@ -76,6 +84,7 @@ concept PairInteraction = Dimension<D> &&
 template <Dimension D>
 PairGeometry<D> reversed(PairGeometry<D> g) {
   g.e_ij = -g.e_ij;
+  std::swap(g.dwdr_i, g.dwdr_j);
   return g;
 }
 

@@ -2,25 +2,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hvsph/interaction/contact_solver.hpp"
+#include "hvsph/interaction/density_update.hpp"
+#include "hvsph/interaction/energy_flux.hpp"
 #include "hvsph/interaction/pair.hpp"
 
 namespace hvsph {
-
-//! Normal velocity U* and pressure p* at the contact point of a pair.
-struct ContactSolution {
-  double u_star;
-  double p_star;
-};
-
-//! Acoustic (linearised) Riemann solution between a left state (U_l, p_l, Z_l) and a right state
-//! (U_r, p_r, Z_r), velocities along the axis from left to right, impedances Z = ρc
-//! (seed eqs. 7-8; Parshikov & Medin 2002, J Comput Phys 180, eq. 31).
-inline ContactSolution acoustic_contact(double u_l, double p_l, double z_l, double u_r, double p_r,
-                                        double z_r) {
-  const double inverse_z_sum = 1.0 / (z_l + z_r);  // one division for both
-  return {(z_l * u_l + z_r * u_r - (p_r - p_l)) * inverse_z_sum,
-          (z_r * p_l + z_l * p_r - z_l * z_r * (u_r - u_l)) * inverse_z_sum};
-}
 
 //! First-order contact states: each side of the contact carries its particle's own values (seed).
 struct PiecewiseConstant {
@@ -47,20 +34,6 @@ struct LinearReconstruction {
   using State = PairStateWithGradients<D>;
 };
 
-//! Continuity through the contact velocity, seed eq. (11): dρ_i/dt = -2ρ_i Σ (m_j/ρ_j)(U_i - U*)
-//! W'/h. U* carries the pressure term -(p_j - p_i)/(Z_i + Z_j), a diffusion of density that lets ρ
-//! drift from the particles' spacing after a strong start-up (docs/accuracy-cost.md).
-struct ContactContinuity {
-  static constexpr bool kinematic = false;
-};
-
-//! Continuity through the particles' own velocities, seed eq. (4): dρ_i/dt = ρ_i Σ (m_j/ρ_j)
-//! (v_i - v_j)·∇_i W_ij (beyond the seed for the Riemann scheme): ρ follows the particle spacing.
-//! Momentum and energy are the seed's eqs. (12)-(13) either way, so both are still conserved.
-struct KinematicContinuity {
-  static constexpr bool kinematic = true;
-};
-
 //! The seed's contact pressure p* as eq. (8) gives it. Between particles that move apart it falls
 //! below both particles' pressures, and below zero: a cohesion that no material state has.
 struct AcousticContactPressure {
@@ -79,17 +52,29 @@ struct NoContactCohesion {
 //! Riemann-contact SPH (seed eqs. 7-13, after Parshikov et al. 2000 and Parshikov & Medin 2002):
 //! the pair exchanges momentum and energy through the contact pressure p* and velocity U*;
 //! no artificial viscosity. `Reconstruction` chooses first order (the seed) or second order;
-//! `Continuity` the seed's eq. (11) or the kinematic eq. (4).
+//! `Continuity` the density update (interaction/density_update.hpp: the seed's eq. 11, a
+//! kinematic continuity, or a kernel sum); `ContactPressure` whether p* may pull; `Solver` the
+//! contact solver (interaction/contact_solver.hpp: the seed's acoustic one or two-shock);
+//! `Flux` the seed's eqs. (12)-(13) or the compatible flux (interaction/energy_flux.hpp).
 template <class Reconstruction = PiecewiseConstant, class Continuity = ContactContinuity,
-          class ContactPressure = AcousticContactPressure>
+          class ContactPressure = AcousticContactPressure, class Solver = AcousticSolver,
+          class Flux = SeedEnergyFlux>
 struct RiemannContact {
+  static_assert(!Flux::compatible || Continuity::mass_weighted,
+                "RiemannContact: the compatible energy flux keeps entropy with a mass-weighted "
+                "density update only (MassContinuity, SummationDensity, HybridDensity)");
   static constexpr bool needs_gradients = Reconstruction::needs_gradients;
+  static constexpr bool needs_shock_slope = Solver::needs_shock_slope;
+  using DensityUpdate = Continuity;
   template <Dimension D>
   using State = typename Reconstruction::template State<D>;
 
-  //! Contact solution of the pair, with reconstructed states when the policy asks for them.
+  [[no_unique_address]] Continuity density{};
+
+  //! The contact problem of the pair, with reconstructed states when the policy asks for them.
   template <Dimension D>
-  ContactSolution contact(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
+  ContactSolve contact_problem(const State<D>& i, const State<D>& j,
+                               const PairGeometry<D>& g) const {
     double u_i = axial_velocity(i, g), u_j = axial_velocity(j, g);
     double p_i = i.p, p_j = j.p;
     if constexpr (Reconstruction::needs_gradients) {
@@ -100,7 +85,14 @@ struct RiemannContact {
       u_i += van_leer_limit(half_r * g.e_ij.dot(i.strain_rate * g.e_ij), du);
       u_j -= van_leer_limit(half_r * g.e_ij.dot(j.strain_rate * g.e_ij), du);
     }
-    return acoustic_contact(u_i, p_i, i.rho * i.c, u_j, p_j, j.rho * j.c);
+    return Solver::solve({u_i, p_i, i.rho, i.c, i.shock_slope},
+                         {u_j, p_j, j.rho, j.c, j.shock_slope});
+  }
+
+  //! Contact solution of the pair.
+  template <Dimension D>
+  ContactSolution contact(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
+    return contact_problem<D>(i, j, g).solution;
   }
 
   //! Contribution of j to the rates of i (seed eqs. 11-13, with W'_ij/h = dW/dr).
@@ -114,6 +106,23 @@ struct RiemannContact {
   //! bit what rate() gives.
   template <Dimension D>
   PairRates<D> pair_rates(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
+    if constexpr (Flux::compatible) {
+      return compatible_rates(i, j, g);
+    } else {
+      return seed_rates(i, j, g);
+    }
+  }
+
+  //! Signal velocity for the Courant limit (Monaghan 1997).
+  template <Dimension D>
+  double signal_velocity(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
+    return monaghan_signal_velocity<D>(i, j, g);
+  }
+
+ private:
+  //! The seed's fluxes, eqs. (12)-(13), with the chosen continuity.
+  template <Dimension D>
+  PairRates<D> seed_rates(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
     ContactSolution s = contact<D>(i, j, g);
     if constexpr (ContactPressure::bounded) s.p_star = std::max(s.p_star, std::min(i.p, j.p));
     const double u_i = axial_velocity(i, g), u_j = axial_velocity(j, g);
@@ -124,13 +133,7 @@ struct RiemannContact {
     const double pressure_factor_i = 2.0 * j.mass * s.p_star * inverse_rho_ij * g.dwdr;
     const double pressure_factor_j = 2.0 * i.mass * s.p_star * inverse_rho_ij * g.dwdr;
     PairRates<D> out;
-    if constexpr (Continuity::kinematic) {  // seed eq. (4)
-      out.i.drho = -i.rho * j.mass * inverse_rho_j * (u_i - u_j) * g.dwdr;
-      out.j.drho = -j.rho * i.mass * inverse_rho_i * (u_i - u_j) * g.dwdr;
-    } else {  // seed eq. (11)
-      out.i.drho = -2.0 * i.rho * j.mass * inverse_rho_j * closing_i * g.dwdr;
-      out.j.drho = -2.0 * j.rho * i.mass * inverse_rho_i * closing_j * g.dwdr;
-    }
+    continuity_rates(i, j, g, closing_i, closing_j, out);
     out.i.dv = pressure_factor_i * g.e_ij;  // seed eq. (12)
     out.j.dv = pressure_factor_j * -g.e_ij;
     out.i.de = -pressure_factor_i * closing_i;  // seed eq. (13)
@@ -138,10 +141,63 @@ struct RiemannContact {
     return out;
   }
 
-  //! Signal velocity for the Courant limit (Monaghan 1997).
+  //! The compatible flux (interaction/energy_flux.hpp, docs/physics.md §7).
   template <Dimension D>
-  double signal_velocity(const State<D>& i, const State<D>& j, const PairGeometry<D>& g) const {
-    return monaghan_signal_velocity<D>(i, j, g);
+  PairRates<D> compatible_rates(const State<D>& i, const State<D>& j,
+                                const PairGeometry<D>& g) const {
+    const ContactSolve c = contact_problem<D>(i, j, g);
+    const double closing = axial_velocity(i, g) - axial_velocity(j, g);  // U_i - U_j
+    // what the (reconstructed) velocity jump adds to p*, kept only with the sign of the closing
+    // velocity: a guard against a reconstruction that turns the jump round
+    double p_d = c.jump_pressure;
+    if (p_d * closing < 0.0) p_d = 0.0;
+    const double inverse_rho2_i = i.inverse_rho * i.inverse_rho;
+    const double inverse_rho2_j = j.inverse_rho * j.inverse_rho;
+    const double volume_sum = inverse_rho2_i + inverse_rho2_j;
+    if constexpr (ContactPressure::bounded) {
+      // p_w + p_d ≥ min(p_i, p_j), p_w = (p_i/ρ_i² + p_j/ρ_j²)/(1/ρ_i² + 1/ρ_j²) ≥ min(p_i, p_j):
+      // p_d stays ≤ 0 where it is raised, so the guard holds
+      const double p_w = (i.p * inverse_rho2_i + j.p * inverse_rho2_j) / volume_sum;
+      p_d = std::max(p_d, std::min(i.p, j.p) - p_w);
+    }
+    const double dissipative = p_d * volume_sum;
+    // (v_i - v_j)·∇_i W(h_i) = -W'(h_i)(U_i - U_j), the same seen from j with h_j; each
+    // particle's reversible work goes with its own kernel, the derivative of its own kernel sum
+    const double v_dot_grad_i = -g.dwdr_i * closing, v_dot_grad_j = -g.dwdr_j * closing;
+    const double v_dot_grad = -g.dwdr * closing;
+    const double work_i = i.p * inverse_rho2_i, work_j = j.p * inverse_rho2_j;
+    const double force = work_i * g.dwdr_i + work_j * g.dwdr_j + dissipative * g.dwdr;
+    PairRates<D> out;
+    out.i.dv = (j.mass * force) * g.e_ij;
+    out.j.dv = (i.mass * force) * -g.e_ij;
+    out.i.de = j.mass * (work_i * v_dot_grad_i + 0.5 * dissipative * v_dot_grad);
+    out.j.de = i.mass * (work_j * v_dot_grad_j + 0.5 * dissipative * v_dot_grad);
+    if constexpr (!Continuity::summation || Continuity::hybrid) {
+      out.i.drho = j.mass * v_dot_grad_i;  // MassContinuity
+      out.j.drho = i.mass * v_dot_grad_j;
+    }
+    return out;
+  }
+
+  //! The continuity rates of the seed's flux for the chosen density update.
+  template <Dimension D>
+  static void continuity_rates(const State<D>& i, const State<D>& j, const PairGeometry<D>& g,
+                               double closing_i, double closing_j, PairRates<D>& out) {
+    if constexpr (Continuity::summation && !Continuity::hybrid) {
+      return;                                          // the rate evaluator sums ρ; no rate
+    } else if constexpr (Continuity::mass_weighted) {  // seed eq. (4) read literally
+      // with each particle's own kernel: the derivative of its kernel sum at fixed h
+      const double closing = axial_velocity(i, g) - axial_velocity(j, g);
+      out.i.drho = -j.mass * g.dwdr_i * closing;
+      out.j.drho = -i.mass * g.dwdr_j * closing;
+    } else if constexpr (Continuity::kinematic) {  // seed eq. (4) with the volumes m_j/ρ_j
+      const double u_i = axial_velocity(i, g), u_j = axial_velocity(j, g);
+      out.i.drho = -i.rho * j.mass * j.inverse_rho * (u_i - u_j) * g.dwdr;
+      out.j.drho = -j.rho * i.mass * i.inverse_rho * (u_i - u_j) * g.dwdr;
+    } else {  // seed eq. (11)
+      out.i.drho = -2.0 * i.rho * j.mass * j.inverse_rho * closing_i * g.dwdr;
+      out.j.drho = -2.0 * j.rho * i.mass * i.inverse_rho * closing_j * g.dwdr;
+    }
   }
 };
 
@@ -153,6 +209,19 @@ using RiemannKinematicNoCohesion =
 //! `riemann2` of the debris clouds: Riemann2 with p* ≥ min(p_i, p_j).
 using Riemann2NoCohesion =
     RiemannContact<LinearReconstruction, ContactContinuity, NoContactCohesion>;
+
+//! `riemann-sum`, for gases (beyond the seed, issue 18): first order, summation density, the
+//! two-shock contact solver and the compatible energy flux.
+using RiemannSum = RiemannContact<PiecewiseConstant, SummationDensity, AcousticContactPressure,
+                                  TwoShockSolver, CompatibleEnergyFlux>;
+//! `riemann2-sum`: RiemannSum with limited linear reconstruction.
+using Riemann2Sum = RiemannContact<LinearReconstruction, SummationDensity, AcousticContactPressure,
+                                   TwoShockSolver, CompatibleEnergyFlux>;
+//! `riemann-hybrid-nc`, for solids with free surfaces (beyond the seed, issue 18): first order,
+//! the hybrid density (summed inside, continuity near surfaces and other materials), no contact
+//! cohesion, the two-shock contact solver and the compatible energy flux.
+using RiemannHybridNoCohesion = RiemannContact<PiecewiseConstant, HybridDensity, NoContactCohesion,
+                                               TwoShockSolver, CompatibleEnergyFlux>;
 
 //! The seed's first-order Riemann-contact SPH.
 using Riemann = RiemannContact<PiecewiseConstant>;

@@ -171,7 +171,7 @@ inline SolverSettings debris_cloud_settings() {
 //! hvsph/interaction/named.hpp; its default is `riemann-nc` (RiemannNoCohesion).
 using DebrisCloudInteractions =
     InteractionList<Standard<>, RiemannNoCohesion, RiemannKinematicNoCohesion, Riemann2NoCohesion,
-                    Riemann>;
+                    Riemann, RiemannHybridNoCohesion>;
 
 //! Runs `scene` in geometry D with interaction I. Time is counted from first contact (the
 //! projectile starts half a spacing before the plate). on_snapshot(solver, time_after_contact,

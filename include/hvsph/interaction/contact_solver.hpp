@@ -1,0 +1,76 @@
+#pragma once
+#include <cmath>
+
+namespace hvsph {
+
+//! Normal velocity U* and pressure p* at the contact point of a pair.
+struct ContactSolution {
+  double u_star;
+  double p_star;
+};
+
+//! One side of a pair's contact problem, velocities along the axis from left to right: U, p, the
+//! density and sound speed, and the slope A of the material's shock velocity over the particle
+//! velocity jump (EOS `shock_slope()`; read by the two-shock solver only).
+struct ContactSide {
+  double u;
+  double p;
+  double rho;
+  double c;
+  double shock_slope = 0.0;
+};
+
+//! Acoustic (linearised) Riemann solution between a left state (U_l, p_l, Z_l) and a right state
+//! (U_r, p_r, Z_r), velocities along the axis from left to right, impedances Z = ρc
+//! (seed eqs. 7-8; Parshikov & Medin 2002, J Comput Phys 180, eq. 31).
+inline ContactSolution acoustic_contact(double u_l, double p_l, double z_l, double u_r, double p_r,
+                                        double z_r) {
+  const double inverse_z_sum = 1.0 / (z_l + z_r);  // one division for both
+  return {(z_l * u_l + z_r * u_r - (p_r - p_l)) * inverse_z_sum,
+          (z_r * p_l + z_l * p_r - z_l * z_r * (u_r - u_l)) * inverse_z_sum};
+}
+
+//! The contact solution and the part of p* that the velocity jump adds, p* - p̄_Z with
+//! p̄_Z = (Z_r p_l + Z_l p_r)/(Z_l + Z_r) the pressure without a jump: -Z_l Z_r/(Z_l + Z_r)
+//! (U_r - U_l) for a solver linear in the jump. The compatible energy flux dissipates with it.
+struct ContactSolve {
+  ContactSolution solution;
+  double jump_pressure;
+};
+
+//! The ContactSolve of an acoustic-form solution with impedances z_l, z_r.
+inline ContactSolve acoustic_solve(const ContactSide& l, const ContactSide& r, double z_l,
+                                   double z_r) {
+  return {acoustic_contact(l.u, l.p, z_l, r.u, r.p, z_r), -z_l * z_r / (z_l + z_r) * (r.u - l.u)};
+}
+
+//! The seed's contact solver: acoustic impedances Z = ρc (seed eqs. 7-8).
+struct AcousticSolver {
+  static constexpr bool needs_shock_slope = false;
+  static ContactSolve solve(const ContactSide& l, const ContactSide& r) {
+    return acoustic_solve(l, r, l.rho * l.c, r.rho * r.c);
+  }
+};
+
+//! Two-shock approximate Riemann solver (Dukowicz 1985, J Comput Phys 61, 119): each
+//! side's impedance is its Hugoniot's, Z = ρ(c + A|U* - U|), where the shock velocity in the
+//! material is U_s = c + A u_p (a linear U_s-u_p solid: A = s; an ideal gas in the strong-shock
+//! limit: A = (γ + 1)/2); solved by fixed-point iteration from the acoustic solution (Z = ρc).
+//! Where the acoustic impedance ρc is far too small (a cold gas hit at Mach 10⁴, Noh's problem)
+//! this gives the strong-shock pressure ρ A u_p² that the acoustic solver misses. In expansion
+//! (U* moving away from the side) the term still stiffens the side, which only adds dissipation.
+struct TwoShockSolver {
+  static constexpr bool needs_shock_slope = true;
+  static constexpr int iterations = 2;  //!< beyond the acoustic start; the third changes < 1 %
+  static ContactSolve solve(const ContactSide& l, const ContactSide& r) {
+    ContactSolve s = acoustic_solve(l, r, l.rho * l.c, r.rho * r.c);
+    for (int k = 0; k < iterations; ++k) {
+      const double u_star = s.solution.u_star;
+      s = acoustic_solve(l, r, l.rho * (l.c + l.shock_slope * std::abs(u_star - l.u)),
+                         r.rho * (r.c + r.shock_slope * std::abs(u_star - r.u)));
+    }
+    return s;
+  }
+};
+
+}  // namespace hvsph
