@@ -12,7 +12,12 @@
 // 1/16 of a permutation per step. The lattice is a cube of gas in vacuum: its faces expand, and
 // after about 58 steps (t ≈ 0.48 at η = 1.44, either integrator) the continuity density of a
 // corner particle of `riemann` goes negative, so every benchmark starts again from the lattice
-// after 40 steps (untimed; the first step of the new solver, too).
+// after 40 steps (untimed; the first step of the new solver, too), but those of the summation
+// density (issue 18: `riemann-sum`), which carries the cube into vacuum and runs on.
+//
+// step/riemann-sum against step/riemann-mass (issue 18): the same scheme (two-shock solver,
+// compatible flux) with ρ from the kernel sum at every evaluation, or integrated by the
+// mass-weighted continuity: the ratio of their times is what the summation pass costs in a step.
 //
 // check_share: the solver checks every particle's x, v, ρ, e for finiteness and ρ > 0 after
 // each RK stage (Solver::valid, fused into the update loops). Each iteration here also runs that
@@ -47,8 +52,15 @@ std::size_t first_invalid(const hvsph::Particles<Space>& p) {
   return bad;
 }
 
+//! riemann-sum with the mass-weighted continuity in place of the kernel sum.
+using RiemannMass = hvsph::RiemannContact<hvsph::PiecewiseConstant, hvsph::MassContinuity,
+                                          hvsph::AcousticContactPressure, hvsph::TwoShockSolver,
+                                          hvsph::CompatibleEnergyFlux>;
+
 template <class I, hvsph::Integrator integrator = hvsph::Integrator::ssp_rk2>
 void step(benchmark::State& state) {
+  // the summation density needs no fresh lattice (module comment)
+  constexpr bool restarts = !hvsph::detail::sums_density<I>();
   if (!bench::set_threads(state, state.range(2))) return;
   const auto make = [&] {
     return bench::make_solver<Space, I>(static_cast<std::size_t>(state.range(0)),
@@ -64,8 +76,8 @@ void step(benchmark::State& state) {
   }
   double t_step = 0.0, t_check = 0.0;
   for (auto _ : state) {
-    if (solver.steps() >= fresh_after) {  // untimed: a fresh lattice before the cube's corners
-      solver = make();                    // thin out (module comment)
+    if (restarts && solver.steps() >= fresh_after) {  // untimed: a fresh lattice before the cube's
+      solver = make();                                // corners thin out (module comment)
       solver.step();
     }
     const auto t0 = bench::Clock::now();
@@ -109,6 +121,13 @@ void steps(benchmark::internal::Benchmark* b) {
       ->Unit(benchmark::kMillisecond);
 }
 
+void summation_steps(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"n", "eta", "threads"})
+      ->ArgsProduct({{10000, 100000}, {120}, {1, 2}})
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+}
+
 }  // namespace
 
 BENCHMARK(step<hvsph::Standard<>>)->Name("step/standard")->Apply(steps);
@@ -119,6 +138,8 @@ BENCHMARK(step<hvsph::Standard<>, hvsph::Integrator::leapfrog>)
 BENCHMARK(step<hvsph::Riemann, hvsph::Integrator::leapfrog>)
     ->Name("step/riemann-leapfrog")
     ->Apply(steps);
+BENCHMARK(step<hvsph::RiemannSum>)->Name("step/riemann-sum")->Apply(summation_steps);
+BENCHMARK(step<RiemannMass>)->Name("step/riemann-mass")->Apply(summation_steps);
 BENCHMARK(state_check)
     ->Name("state_check")
     ->ArgNames({"n", "threads"})

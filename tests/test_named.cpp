@@ -85,7 +85,8 @@ TEST_CASE("named: every name once, each with a description, and the dispatch fin
   }
   CHECK(hvsph::joined_scheme_names() ==
         "standard, standard-no-heat-flux, riemann, riemann-kc, riemann2, riemann2-kc, "
-        "riemann-nc, riemann-kc-nc, riemann2-nc, riemann-sum, riemann2-sum, riemann-hybrid-nc");
+        "riemann-nc, riemann-kc-nc, riemann2-nc, riemann-sum, riemann2-sum, riemann-hybrid-nc, "
+        "riemann-hybrid-cd");
 }
 
 TEST_CASE("named: the variants' names say what they are") {
@@ -101,12 +102,13 @@ TEST_CASE("named: the variants' names say what they are") {
   CHECK(std::string(interaction_name<hvsph::RiemannSum>()) == "riemann-sum");
   CHECK(std::string(interaction_name<hvsph::Riemann2Sum>()) == "riemann2-sum");
   CHECK(std::string(interaction_name<hvsph::RiemannHybridNoCohesion>()) == "riemann-hybrid-nc");
+  CHECK(std::string(interaction_name<hvsph::RiemannHybridCompression>()) == "riemann-hybrid-cd");
 }
 
 TEST_CASE("named: an unknown name names the parameter, the value and the valid names") {
   CHECK(message_of("riemann-acoustic", "--interaction") ==
         "--interaction: unknown interaction 'riemann-acoustic' (known: standard, riemann, "
-        "riemann-kc, riemann2, riemann-sum, riemann-hybrid-nc)");
+        "riemann-kc, riemann2, riemann-sum, riemann-hybrid-nc, riemann-hybrid-cd)");
   // A name of the table that the subset does not compile is unknown to it.
   CHECK(message_of("riemann-nc", "interaction.scheme")
             .starts_with("interaction.scheme: unknown interaction 'riemann-nc' (known: "));
@@ -124,7 +126,7 @@ TEST_CASE("named: every program's subset is drawn from the one table") {
                                  "riemann-sum", "riemann2-sum"});
   CHECK(names_of(hvsph::plate_impact_schemes()) ==
         std::vector<std::string>{"standard", "riemann", "riemann-kc", "riemann2", "riemann-sum",
-                                 "riemann-hybrid-nc"});
+                                 "riemann-hybrid-nc", "riemann-hybrid-cd"});
   CHECK(names_of_list<hvsph::DebrisCloudInteractions>() ==
         std::vector<std::string>{"standard", "riemann-nc", "riemann-kc-nc", "riemann2-nc",
                                  "riemann", "riemann-hybrid-nc"});

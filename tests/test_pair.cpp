@@ -28,6 +28,9 @@ using hvsph::PairGeometry;
 using hvsph::PairRate;
 using hvsph::Riemann;
 using hvsph::Riemann2;
+using hvsph::Riemann2Sum;
+using hvsph::RiemannHybridNoCohesion;
+using hvsph::RiemannSum;
 using hvsph::Standard;
 using hvsph::StandardNoDissipation;
 using hvsph::StandardNoHeatFlux;
@@ -50,8 +53,9 @@ PairGeometry<Line> geometry(const V& xa, double ha, const V& xb, double hb) {
   g.r = dx.norm();
   g.e_ij = dx / g.r;
   g.h_ij = 0.5 * (ha + hb);
-  g.dwdr =
-      0.5 * (CubicBSpline::gradient<1>(g.r / ha, ha) + CubicBSpline::gradient<1>(g.r / hb, hb));
+  g.dwdr_i = CubicBSpline::gradient<1>(g.r / ha, ha);
+  g.dwdr_j = CubicBSpline::gradient<1>(g.r / hb, hb);
+  g.dwdr = 0.5 * (g.dwdr_i + g.dwdr_j);
   return g;
 }
 
@@ -74,6 +78,7 @@ StateOf<I> state_of(const Particle& q) {
   s.e = q.e;
   s.p = q.p;
   s.c = q.c;
+  s.shock_slope = 4.0 / 3.0;  // (γ + 1)/2 of γ = 5/3 (read by the two-shock solver only)
   if constexpr (I::needs_gradients) {
     s.grad_p = V(q.grad_p);
     s.strain_rate(0, 0) = q.grad_v;
@@ -123,7 +128,8 @@ PairRates<I> rates_of(const I& interaction, const Particle& a, const Particle& b
 }  // namespace
 
 TEST_CASE_TEMPLATE("pair conserves momentum and total energy to round-off", I, Standard<>,
-                   StandardNoDissipation, StandardNoHeatFlux, Riemann, Riemann2) {
+                   StandardNoDissipation, StandardNoHeatFlux, Riemann, Riemann2, RiemannSum,
+                   Riemann2Sum, RiemannHybridNoCohesion, hvsph::RiemannHybridCompression) {
   const I interaction{};
   int k = 0;
   for (const auto& [a, b] : sample_pairs()) {
@@ -170,8 +176,8 @@ static_assert(hvsph::PairInteraction<RateOnly, Line>);
 
 template <class I>
 constexpr bool is_riemann = false;
-template <class R, class C, class P>
-constexpr bool is_riemann<hvsph::RiemannContact<R, C, P>> = true;
+template <class... Policies>
+constexpr bool is_riemann<hvsph::RiemannContact<Policies...>> = true;
 
 //! |a - b| within `relative` of the larger magnitude (or both zero).
 bool close(double a, double b, double relative) {
@@ -181,7 +187,8 @@ bool close(double a, double b, double relative) {
 TEST_CASE_TEMPLATE("rates_of_pair: both rates of one evaluation are rate(i, j) and rate(j, i)", I,
                    Standard<>, StandardNoDissipation, StandardNoHeatFlux, StandardNoViscosity,
                    Riemann, Riemann2, hvsph::RiemannKinematic, hvsph::RiemannNoCohesion,
-                   hvsph::Riemann2NoCohesion, RateOnly) {
+                   hvsph::Riemann2NoCohesion, RiemannSum, Riemann2Sum, RiemannHybridNoCohesion,
+                   hvsph::RiemannHybridCompression, RateOnly) {
   const I interaction{};
   int k = 0;
   for (const auto& [a, b] : sample_pairs()) {
@@ -488,4 +495,69 @@ TEST_CASE("PairState: a state whose 1/ρ was not set makes the rates NaN, not si
   CHECK(std::isnan(a.inverse_rho));
   CHECK(std::isnan(Standard<>{}.rate(a, b, g).dv[0]));
   CHECK(std::isnan(hvsph::Riemann{}.rate(a, b, g).dv[0]));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Issue 18: the compatible energy flux, the two-shock contact solver, the density updates
+// ---------------------------------------------------------------------------------------------
+
+TEST_CASE_TEMPLATE("compatible flux: each particle's entropy production per pair is >= 0", I,
+                   RiemannSum, Riemann2Sum, RiemannHybridNoCohesion,
+                   hvsph::RiemannHybridCompression) {
+  // T ds_i/dt = de_i/dt - (p_i/ρ_i²) dρ_i/dt with the mass-weighted continuity of i's own kernel,
+  // dρ_i/dt = -m_j W'(r, h_i)(U_i - U_j) (docs/physics.md §7): what the pair gives each side
+  // beyond the reversible work is ½ m_j p_d (1/ρ_i² + 1/ρ_j²)(v_i - v_j)·∇W ≥ 0.
+  const I interaction{};
+  int k = 0, dissipating = 0;
+  for (auto [a, b] : sample_pairs()) {
+    CAPTURE(k++);
+    for (const bool steep : {false, true}) {
+      if (steep) {  // reconstructed jumps that turn the velocity difference round (the guard)
+        a.grad_v = 40.0;
+        b.grad_v = 40.0;
+      }
+      const StateOf<I> sa = state_of<I>(a), sb = state_of<I>(b);
+      const PairGeometry<Line> g = geometry(sa.x, a.h, sb.x, b.h);
+      const hvsph::PairRates<Line> r = hvsph::rates_of_pair(interaction, sa, sb, g);
+      const double closing = (a.v - b.v) * g.e_ij[0];
+      const double drho_a = -b.m * g.dwdr_i * closing, drho_b = -a.m * g.dwdr_j * closing;
+      if constexpr (I::DensityUpdate::hybrid) {
+        CHECK(r.i.drho == doctest::Approx(drho_a).epsilon(1e-14));  // the rate it integrates
+        CHECK(r.j.drho == doctest::Approx(drho_b).epsilon(1e-14));
+      }
+      const double entropy_a = r.i.de - a.p / (a.rho * a.rho) * drho_a;
+      const double entropy_b = r.j.de - b.p / (b.rho * b.rho) * drho_b;
+      const double scale = std::abs(r.i.de) + std::abs(r.j.de);
+      CHECK(entropy_a >= -1e-13 * scale);
+      CHECK(entropy_b >= -1e-13 * scale);
+      dissipating += entropy_a > 1e-6 * scale;
+    }
+  }
+  CHECK(dissipating >= 3);  // not vacuous: the approaching pairs with a velocity jump dissipate
+}
+
+TEST_CASE("TwoShockSolver: cold gas colliding at ±u gives the strong-shock state exactly") {
+  // Planar Noh: ρ = 1, p = 0, c = 0, u = ±1, γ = 5/3: U* = 0 by symmetry, and the Hugoniot
+  // impedance ρ(γ + 1)/2 |U* - u| gives p* = ρ (γ + 1)/2 u² = 4/3, the exact post-shock pressure
+  // (docs/physics.md §4); the acoustic solver, with Z = ρc = 0, gives p* = 0.
+  const double slope = 0.5 * (5.0 / 3.0 + 1.0);
+  const hvsph::ContactSide left{1.0, 0.0, 1.0, 0.0, slope}, right{-1.0, 0.0, 1.0, 0.0, slope};
+  const hvsph::ContactSolve s = hvsph::TwoShockSolver::solve(left, right);
+  CHECK(s.solution.u_star == 0.0);
+  CHECK(s.solution.p_star == doctest::Approx(4.0 / 3.0).epsilon(1e-14));
+  CHECK(s.jump_pressure == doctest::Approx(4.0 / 3.0).epsilon(1e-14));
+  // a weak pair: the two-shock impedances differ from ρc by A|U* - U| ≪ c
+  const hvsph::ContactSide l{0.01, 1.0, 1.0, 1.2, slope}, r{-0.01, 1.0, 1.0, 1.2, slope};
+  const hvsph::ContactSolve weak = hvsph::TwoShockSolver::solve(l, r);
+  const hvsph::ContactSolve acoustic = hvsph::AcousticSolver::solve(l, r);
+  CHECK(weak.solution.p_star == doctest::Approx(acoustic.solution.p_star).epsilon(1e-4));
+  CHECK(weak.solution.p_star > acoustic.solution.p_star);  // stiffer than acoustic in compression
+  // the acoustic solver is the seed's eqs. (7)-(8)
+  const hvsph::ContactSolution seed = hvsph::acoustic_contact(0.3, 2.0, 1.5, -0.2, 1.0, 0.7);
+  const hvsph::ContactSolve same =
+      hvsph::AcousticSolver::solve({0.3, 2.0, 1.5, 1.0}, {-0.2, 1.0, 0.7, 1.0});
+  CHECK(same.solution.u_star == seed.u_star);
+  CHECK(same.solution.p_star == seed.p_star);
+  CHECK(same.jump_pressure ==
+        doctest::Approx(seed.p_star - (0.7 * 2.0 + 1.5 * 1.0) / 2.2).epsilon(1e-14));
 }

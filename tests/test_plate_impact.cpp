@@ -233,3 +233,34 @@ TEST_CASE("plate impact: riemann with kinematic continuity at 6.7 km/s") {
   CHECK(std::abs(r.plateau_pressure_error()) <= 0.02);
   CHECK(std::abs(r.shock_speed_error()) <= 0.02);
 }
+
+// Issue 18: the hybrid density (sum inside, continuity at the free surfaces and the flyer/target
+// interface), the two-shock contact solver and the compatible flux dissipating in compression
+// only: every measured quantity within 1 % at 6.7 and 10 km/s, where the seed's scheme misses
+// the plateau pressure by -4.8 % and -7.9 % (docs/validation.md, "Plate impact").
+TEST_CASE("plate impact: riemann-hybrid-cd within 1 % at 6.7 and 10 km/s (issue 18)") {
+  for (const double v : {6.7, 10.0}) {
+    CAPTURE(v);
+    const PlateImpactResult& r = acceptance_run("riemann-hybrid-cd", v);
+    CHECK(std::abs(r.plateau_pressure_error()) <= 0.01);
+    CHECK(std::abs(r.shock_speed_error()) <= 0.01);
+    CHECK(std::abs(r.particle_velocity_error()) <= 0.01);
+    CHECK(std::abs(r.free_surface_velocity_error()) <= 0.01);
+    CHECK(r.plateau_samples >= 50);
+    CHECK(r.energy_drift < 1e-4);
+  }
+}
+
+TEST_CASE("plate impact: riemann-hybrid-cd, steel on 6061-T6 at 6.7 km/s within 1 %") {
+  PlateImpact setup;
+  setup.flyer = find_material("steel");
+  setup.velocity = 6.7;
+  const PlateImpactResult r = hvsph::simulate_plate_impact<hvsph::RiemannHybridCompression>(setup);
+  MESSAGE("steel on 6061-T6, riemann-hybrid-cd: p "
+          << 100 * r.plateau_pressure_error() << " %, U_s " << 100 * r.shock_speed_error()
+          << " %, u_fs " << 100 * r.free_surface_velocity_error() << " %");
+  CHECK(std::abs(r.plateau_pressure_error()) <= 0.01);
+  CHECK(std::abs(r.shock_speed_error()) <= 0.01);
+  CHECK(std::abs(r.free_surface_velocity_error()) <= 0.01);
+  CHECK(r.energy_drift < 1e-4);
+}

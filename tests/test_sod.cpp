@@ -9,6 +9,7 @@
 #endif
 
 #include <hvsph/analysis/exact_riemann.hpp>
+#include <hvsph/interaction/named.hpp>
 #include <hvsph/interaction/riemann_contact.hpp>
 #include <hvsph/interaction/standard.hpp>
 #include <hvsph/scene/shock_tube.hpp>
@@ -32,12 +33,7 @@ namespace {
 
 template <class I>
 std::string name_of() {
-  if constexpr (std::is_same_v<I, Standard<>>)
-    return "standard";
-  else if constexpr (std::is_same_v<I, Riemann>)
-    return "riemann";
-  else
-    return "riemann2";
+  return hvsph::interaction_name<I>();
 }
 
 //! The project's acceptance targets for L1(ρ) on Sod at 1000 particles.
@@ -47,8 +43,10 @@ double sod_l1_rho_target() {
     return 0.008;
   else if constexpr (std::is_same_v<I, Riemann>)
     return 0.015;
+  else if constexpr (std::is_same_v<I, hvsph::RiemannSum>)
+    return 0.007;  // issue 18's goal for the first-order scheme
   else
-    return 0.006;
+    return 0.006;  // the reconstructed schemes (issue 18's goal for riemann2-sum, 0.004: below)
 }
 
 //! The seed's tube in mm, µs, g/cm³, GPa (km/s): 1.5, 0, 0.3 | 1.2, 0, 0.1, γ = 3.
@@ -74,7 +72,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 TEST_CASE_TEMPLATE("Sod, 1000 particles: L1(rho) within target, energy conserved", I, Standard<>,
-                   Riemann, Riemann2) {
+                   Riemann, Riemann2, hvsph::RiemannSum, hvsph::Riemann2Sum) {
   const ShockTube tube{};
   REQUIRE(tube.particles == 1000);
   const hvsph::ShockTubeResult r =
@@ -91,8 +89,53 @@ TEST_CASE_TEMPLATE("Sod, 1000 particles: L1(rho) within target, energy conserved
   CHECK(r.x.back() <= tube.domain_hi);
 }
 
+//! The star plateau of the seed tube at 1600 particles with interaction I (run once): the
+//! largest and the median |p - p*|/p* between the rarefaction's tail and the shock, less six
+//! particles at each edge.
+struct StarPlateau {
+  double worst = 0.0, typical = 0.0, energy_drift = 0.0;
+};
+template <class I>
+const StarPlateau& star_plateau() {
+  static const StarPlateau result = [] {
+    const ShockTube tube = seed_tube();
+    const hvsph::ExactRiemann exact = tube.exact();
+    const hvsph::ShockTubeResult r =
+        hvsph::simulate_shock_tube(tube, I{}, ShockTube::recommended_settings());
+    const hvsph::ExactRiemann::Waves w = exact.waves();
+    const double tail = tube.x0 + w.left_tail * tube.t_end;    // rarefaction tail
+    const double shock = tube.x0 + w.right_head * tube.t_end;  // shock position
+    std::vector<std::size_t> plateau;                          // indices into r (sorted by x)
+    for (std::size_t k = 0; k < r.x.size(); ++k) {
+      if (r.x[k] > tail && r.x[k] < shock) plateau.push_back(k);
+    }
+    const std::size_t trim = 6;  // smoothing-length-wide edges of the plateau
+    REQUIRE(plateau.size() > 2 * trim + 20);
+    std::vector<double> deviation;
+    double worst = 0.0, worst_x = 0.0;
+    for (std::size_t k = trim; k + trim < plateau.size(); ++k) {
+      const std::size_t i = plateau[k];
+      const double d = std::abs(r.p[i] - exact.p_star()) / exact.p_star();
+      deviation.push_back(d);
+      if (d > worst) {
+        worst = d;
+        worst_x = r.x[i];
+      }
+    }
+    const double typical = median(deviation);
+    MESSAGE(name_of<I>() << ": star plateau " << tail << " < x < " << shock << " (contact at "
+                         << tube.x0 + w.contact * tube.t_end << "), " << deviation.size()
+                         << " particles: max |p-p*|/p* = " << worst << " at x = " << worst_x
+                         << ", median = " << typical << "; L1(rho) = " << r.l1_rho
+                         << ", energy drift = " << r.energy_drift << ", " << r.wall_seconds
+                         << " s");
+    return StarPlateau{worst, typical, r.energy_drift};
+  }();
+  return result;
+}
+
 TEST_CASE_TEMPLATE("seed tube (gamma 3, 0.3 | 0.1 GPa), 1600 particles: star-state plateau", I,
-                   Standard<>, Riemann, Riemann2) {
+                   Standard<>, Riemann, Riemann2, hvsph::RiemannSum) {
   const ShockTube tube = seed_tube();
   const hvsph::ExactRiemann exact = tube.exact();
   // docs/physics.md §4: p* = 0.18592 GPa, u* = 0.11419 km/s
@@ -101,35 +144,27 @@ TEST_CASE_TEMPLATE("seed tube (gamma 3, 0.3 | 0.1 GPa), 1600 particles: star-sta
   REQUIRE_FALSE(exact.left_is_shock());
   REQUIRE(exact.right_is_shock());
 
-  const hvsph::ShockTubeResult r =
-      hvsph::simulate_shock_tube(tube, I{}, ShockTube::recommended_settings());
-  const hvsph::ExactRiemann::Waves w = exact.waves();
-  const double tail = tube.x0 + w.left_tail * tube.t_end;    // rarefaction tail
-  const double shock = tube.x0 + w.right_head * tube.t_end;  // shock position
-  std::vector<std::size_t> plateau;                          // indices into r (sorted by x)
-  for (std::size_t k = 0; k < r.x.size(); ++k) {
-    if (r.x[k] > tail && r.x[k] < shock) plateau.push_back(k);
-  }
-  const std::size_t trim = 6;  // smoothing-length-wide edges of the plateau
-  REQUIRE(plateau.size() > 2 * trim + 20);
-  std::vector<double> deviation;
-  double worst = 0.0, worst_x = 0.0;
-  for (std::size_t k = trim; k + trim < plateau.size(); ++k) {
-    const std::size_t i = plateau[k];
-    const double d = std::abs(r.p[i] - exact.p_star()) / exact.p_star();
-    deviation.push_back(d);
-    if (d > worst) {
-      worst = d;
-      worst_x = r.x[i];
-    }
-  }
-  const double typical = median(deviation);
-  MESSAGE(name_of<I>() << ": star plateau " << tail << " < x < " << shock << " (contact at "
-                       << tube.x0 + w.contact * tube.t_end << "), " << deviation.size()
-                       << " particles: max |p-p*|/p* = " << worst << " at x = " << worst_x
-                       << ", median = " << typical << "; L1(rho) = " << r.l1_rho
-                       << ", energy drift = " << r.energy_drift << ", " << r.wall_seconds << " s");
-  CHECK(typical <= 0.01);
-  if constexpr (std::is_same_v<I, Riemann2>) CHECK(worst <= 0.01);
-  CHECK(r.energy_drift <= 1e-3);
+  const StarPlateau& s = star_plateau<I>();
+  CHECK(s.typical <= 0.01);
+  if constexpr (std::is_same_v<I, Riemann2>) CHECK(s.worst <= 0.01);
+  CHECK(s.energy_drift <= 1e-3);
+}
+
+// Issue 18's goals that the summation-density schemes miss, kept as expected failures. Sod with
+// riemann2-sum: L1(ρ) 5.1e-3 (goal 0.004), most of it at the contact, which the kernel sum
+// smears over 2h where the seed's continuity keeps the set-up jump. The seed tube with
+// riemann-sum: the star plateau's median deviation is 0.02 %, but one particle at the contact
+// is 8 % off: the first sum smooths the set-up's sharp density jump while e stays sharp, and
+// the scheme has no heat flux to smooth the pressure blip that follows.
+TEST_CASE("Sod, 1000 particles: riemann2-sum L1(rho) <= 0.004 (issue 18's goal, missed)" *
+          doctest::should_fail()) {
+  const hvsph::ShockTubeResult r = hvsph::simulate_shock_tube(ShockTube{}, hvsph::Riemann2Sum{},
+                                                              ShockTube::recommended_settings());
+  CHECK(r.l1_rho <= 0.004);
+}
+
+TEST_CASE(
+    "seed tube, 1600 particles: riemann-sum max |p - p*|/p* <= 1 % (issue 18's goal, missed)" *
+    doctest::should_fail()) {
+  CHECK(star_plateau<hvsph::RiemannSum>().worst <= 0.01);
 }

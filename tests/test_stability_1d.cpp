@@ -159,6 +159,9 @@ struct Expectation {
   double l1_rho;      //!< bound (1.25 × the worst measured over the interactions that run)
   const char* fault;  //!< nullptr: runs through
   bool negative_e = false;
+  //! |ΔE| bound of this interaction where it differs from the case's (0: the case's): 1.25 × its
+  //! worst over both integrators
+  double energy_bound = 0.0;
 };
 
 //! Resolution of each case (particles inside [A, B] at t = 0) and its budget bounds (1.25 × the
@@ -209,6 +212,17 @@ const std::vector<CaseSettings> case_settings{
 //   strong-shock    riemann-kc    100  FAILS: time step below 1 % of the first at t = 0.053
 //   strong-shock    riemann2      100  0.709    4.26e-5   4.4e-17   2309   0.58  e < 0: min -1.2e-6
 //   strong-shock    riemann2-kc   100  FAILS: time step below 1 % of the first at t = 0.024
+//   Issue 18 (SSP-RK2; the leapfrog within 5 % of these L1):
+//   123             riemann-sum   200  0.0302   1.16e-5   8.8e-17    104   0.02
+//   123             riemann2-sum  200  0.0222   4.74e-6   3.7e-16    105   0.03
+//   blast-left      riemann-sum   100  0.0863   1.52e-7   1.15e-4    941   0.10
+//   blast-left      riemann2-sum  100  0.114    2.28e-7   1.15e-4   1514   0.24
+//   blast-collision riemann-sum   100  0.260    9.00e-6   6.44e-6   2091   0.27
+//   blast-collision riemann2-sum  100  0.194    8.26e-6   6.44e-6   3118   0.56
+//   leblanc         riemann-sum   100  0.0423   3.95e-4   0.381     1393   0.21
+//   leblanc         riemann2-sum  100  0.0515   6.02e-4   0.378     1362   0.30
+//   strong-shock    riemann-sum   100  0.0428   3.15e-6   2.2e-17   1994   0.23
+//   strong-shock    riemann2-sum  100  0.0554   1.16e-5   2.6e-16   3264   0.53
 // The L1 bounds are 1.25 × the worst of each case over the interactions that run through.
 constexpr const char* collapse = "time step collapsed below min_dt_fraction";
 const std::vector<Expectation> expectations{
@@ -246,6 +260,20 @@ const std::vector<Expectation> expectations{
     // just ahead of the shocks below e = 0 (min -1.2e-6; IdealGas then gives p = 0, c = 0).
     {"strong-shock", "riemann2", 1.12, nullptr, true},
     {"strong-shock", "riemann2-kc", 0.0, collapse},
+    // Issue 18's schemes (summation density, two-shock solver, compatible flux): every case
+    // runs, e > 0 throughout, with both integrators (table above).
+    // the compatible flux is energy-exact pair by pair; what is left is SSP-RK2's error, larger
+    // for it than for the others at 123 and LeBlanc (table above)
+    {"123", "riemann-sum", 0.106, nullptr, false, 1.45e-5},
+    {"123", "riemann2-sum", 0.106, nullptr},
+    {"blast-left", "riemann-sum", 0.366, nullptr},
+    {"blast-left", "riemann2-sum", 0.366, nullptr},
+    {"blast-collision", "riemann-sum", 6.33, nullptr},
+    {"blast-collision", "riemann2-sum", 6.33, nullptr},
+    {"leblanc", "riemann-sum", 0.299, nullptr, false, 4.94e-4},
+    {"leblanc", "riemann2-sum", 0.299, nullptr, false, 7.53e-4},
+    {"strong-shock", "riemann-sum", 1.12, nullptr},
+    {"strong-shock", "riemann2-sum", 1.12, nullptr},
 };
 
 const CaseSettings& settings_of(const std::string& case_name) {
@@ -306,7 +334,8 @@ void check_case(const std::string& case_name,
     CHECK(o.momentum_error <= settings.momentum_bound);
     const bool own_bound =
         integrator == hvsph::Integrator::leapfrog && settings.leapfrog_energy_bound > 0.0;
-    CHECK(o.energy_error <= (own_bound ? settings.leapfrog_energy_bound : settings.energy_bound));
+    const double case_bound = own_bound ? settings.leapfrog_energy_bound : settings.energy_bound;
+    CHECK(o.energy_error <= (expected->energy_bound > 0.0 ? expected->energy_bound : case_bound));
     CHECK(o.l1_rho <= expected->l1_rho);
   }
 }

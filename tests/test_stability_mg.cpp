@@ -1,6 +1,7 @@
 // ctest-labels: stability
 // Mie-Grüneisen stress cases in 1D (issue 4's stress suite, last bullet), with every interaction
-// of hvsph::plate_impact_schemes() (standard, riemann, riemann-kc, riemann2), on the plate impact
+// of hvsph::plate_impact_schemes() (standard, riemann, riemann-kc, riemann2, and issue 18's
+// riemann-sum, riemann-hybrid-nc, riemann-hybrid-cd), on the plate impact
 // of scene/plate_impact.hpp (flyer 2 mm on target 4 mm, both faces free, h = 1.45 m/ρ):
 //   - plate impact at 10 km/s, 6061-T6 on 6061-T6 and 2024-T4 on 6061-T6: plateau pressure,
 //     particle velocity and target shock speed against the exact impedance match on the linear
@@ -265,6 +266,20 @@ TEST_CASE("mg 1D: the energy floor") {
 //                     riemann      -0.26   0.00   -0.15   -0.09  9.0e-6   3781   spall at 1.34
 //                     riemann-kc   +0.02   0.00   +0.02   +0.05  1.8e-5   3811   1.52; e < floor
 //                     riemann2     -0.15   0.00   -0.12   +0.31  1.1e-4   3864   spall at 1.72
+// Issue 18's schemes (same runs):
+//   Al/Al 10 km/s     riemann-sum       +0.01  0.00  -0.00  +2.32  2.8e-5   2264   u_fs misses
+//                     riemann-hybrid-nc +0.01  0.00  -0.02  +1.33  3.1e-5   2259
+//                     riemann-hybrid-cd +0.01  0.00  -0.02  +0.57  3.2e-5   2263
+//   2024/6061 10      riemann-sum       +0.01  0.00  -0.02  +2.29  2.6e-5   2291   u_fs misses
+//                     riemann-hybrid-nc +0.01  0.00  -0.02  +1.34  2.9e-5   2289
+//                     riemann-hybrid-cd +0.01  0.00  -0.02  +0.57  3.0e-5   2292
+//   steel/Al 6.7      riemann-sum       +0.01  0.00  -0.03  +1.81  1.3e-5   2542
+//                     riemann-hybrid-nc +0.01  0.00  -0.04  +1.17  1.4e-5   2540
+//                     riemann-hybrid-cd +0.01  0.00  -0.02  +0.48  1.5e-5   2546
+//   release Al/Al 1   riemann-sum       +0.03   0.00  -0.08  +0.06  2.0e-5   3794   spall at 2.42
+//                     riemann-hybrid-nc +0.02   0.00  -0.08  +0.05  1.8e-5   3789   spall at 1.82
+//                     riemann-hybrid-cd -0.01   0.00  -0.07  +0.00  1.8e-5   3789   spall at 2.40
+// The energy floor holds in every one of them.
 // Energy bounds: 1.25 × the worst of each case; momentum: 1e-13 (round-off).
 TEST_CASE("mg 1D: plate impact at 10 km/s, 6061-T6 on 6061-T6") {
   const auto& runs = runs_of("plate-10 Al/Al", al_al_10);
@@ -275,6 +290,11 @@ TEST_CASE("mg 1D: plate impact at 10 km/s, 6061-T6 on 6061-T6") {
   check_plate(runs, "riemann", {.p = 0.0985}, b);
   check_plate(runs, "riemann-kc", {.u_fs = 0.0299}, b);
   check_plate(runs, "riemann2", {.p = 0.034}, b);
+  // Issue 18: p and U_s within 0.03 %; the free surface is fast where the flux dissipates in
+  // expansion too (docs/physics.md §7): +2.3 % with the kernel sum at the surface, +1.3 % hybrid
+  check_plate(runs, "riemann-sum", {.u_fs = 0.029}, b);
+  check_plate(runs, "riemann-hybrid-nc", {}, b);
+  check_plate(runs, "riemann-hybrid-cd", {}, b);
 }
 
 TEST_CASE("mg 1D: plate impact at 10 km/s, 2024-T4 on 6061-T6") {
@@ -284,6 +304,9 @@ TEST_CASE("mg 1D: plate impact at 10 km/s, 2024-T4 on 6061-T6") {
   check_plate(runs, "riemann", {.p = 0.0969}, b);
   check_plate(runs, "riemann-kc", {.u_fs = 0.0293}, b);
   check_plate(runs, "riemann2", {.p = 0.0326}, b);
+  check_plate(runs, "riemann-sum", {.u_fs = 0.0287}, b);
+  check_plate(runs, "riemann-hybrid-nc", {}, b);
+  check_plate(runs, "riemann-hybrid-cd", {}, b);
 }
 
 TEST_CASE("mg 1D: steel on 6061-T6 at 6.7 km/s, contact pressure") {
@@ -295,12 +318,17 @@ TEST_CASE("mg 1D: steel on 6061-T6 at 6.7 km/s, contact pressure") {
   // MJ/kg (ρ/ρ0 = 1.43, p = 95 GPa; t = 0.48 µs), the kinematic continuity's wall cooling.
   check_plate(runs, "riemann-kc", {.u_fs = 0.0256, .floor_fails = true}, b);
   check_plate(runs, "riemann2", {.p = 0.030}, b);
+  // Issue 18: the floor kept, p within 0.01 %
+  check_plate(runs, "riemann-sum", {}, b);
+  check_plate(runs, "riemann-hybrid-nc", {}, b);
+  check_plate(runs, "riemann-hybrid-cd", {}, b);
 }
 
 TEST_CASE("mg 1D: shocked plate released into vacuum at 1 km/s, spall") {
   const auto& runs = runs_of("release-1 Al/Al", release_1, 3.0);
   const mg::Budgets b{1e-13, 1.34e-4};
-  for (const char* name : {"standard", "riemann", "riemann-kc", "riemann2"}) {
+  for (const char* name : {"standard", "riemann", "riemann-kc", "riemann2", "riemann-sum",
+                           "riemann-hybrid-nc", "riemann-hybrid-cd"}) {
     // Documented failure of the floor with riemann-kc: e = -0.072 MJ/kg in the spall plane (a
     // target particle at x = 1.82 mm in tension, p = -0.45 GPa, t = 1.78 µs).
     check_plate(runs, name, {.floor_fails = std::string(name) == "riemann-kc"}, b);

@@ -310,6 +310,7 @@ void check_noh(const char* name, const char* interaction, const NohBounds& b,
 }
 
 const char* const negative_rho = "non-positive or non-finite rho";
+const char* const collapsed_step = "time step collapsed below min_dt_fraction";
 constexpr double not_resolved = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
@@ -331,6 +332,16 @@ constexpr double not_resolved = std::numeric_limits<double>::quiet_NaN();
 //   sph 3D     standard         1472  13.59 (64)      (none)     13.97   0.986   1.2e-5    86 1.66
 //   sph 3D     standard-noheat  1472  11.31 (64)      (0.278)    8.981   2.023   1.3e-5    94 1.63
 //   sph 3D     riemann          1472  8.807 (64)      (none)     7.488   0.765   1.5e-4   118 1.97
+// Issue 18's schemes (summation density, two-shock solver, compatible flux):
+//   planar 1D  riemann-sum      400   4.000 (4)       0.2019     2.633   0.856   4.7e-6  4009 0.62
+//   planar 1D  riemann2-sum     400   4.000 (4)       0.2014     3.361   0.476   1.6e-5  6461 1.42
+//   cyl RZ     riemann-sum      1000  FAILS: time step collapses at t = 0.44 (r = 0.04, z = 0.27)
+//   cyl RZ     riemann2-sum     1000  FAILS: v non-finite at t = 0.24 (a ring beside the held end)
+//   cyl free   riemann-sum      1000  FAILS: e < 0 at t = 0.16 (a ring near the axis, z = 0.04)
+//   sph 3D     riemann-sum      1472  11.32 (64)      0.2934     8.769   2.085   2.1e-5   107 0.87
+// Planar: within 1 % of ρ = 4 and r_s = 0.2 (the goal), where the seed's scheme is at 2.24 and
+// 0.282. RZ: the compatible flux's hoop terms are still those of the seed's flux (total energy
+// exact, each ring's entropy not): the goals there (Noh ρ_post within 5 %) are missed.
 // The RZ energy change is the work of the held end walls on the gas (their forces have no
 // reaction); the Cartesian runs have no held particles and keep energy to the time integration.
 // 3D at Δ = 0.12 does not resolve the spherical shock (ρ_post below the exact pre-shock 16 at
@@ -343,6 +354,11 @@ TEST_CASE("noh planar 1D") {
   // Riemann (acoustic contact on a gas with c0 = 1e-4): under-compressed, the shock 40 % ahead.
   check_noh<Line, hvsph::Riemann>("noh-planar", "riemann",
                                   {2.1, 2.4, 0.27, 0.295, 2.0, 0.6, 1.6e-4});
+  // Issue 18: the goal, ρ_post and r_s within 1 %; wall and energy bounds from the table.
+  check_noh<Line, hvsph::RiemannSum>("noh-planar", "riemann-sum",
+                                     {3.96, 4.04, 0.198, 0.202, 2.4, 0.95, 1e-5});
+  check_noh<Line, hvsph::Riemann2Sum>("noh-planar", "riemann2-sum",
+                                      {3.96, 4.04, 0.198, 0.202, 3.1, 0.55, 4e-5});
 }
 TEST_CASE("noh cylindrical RZ") {
   check_noh<Axisymmetric, hvsph::Standard<>>("noh-cyl", "standard",
@@ -351,6 +367,9 @@ TEST_CASE("noh cylindrical RZ") {
                                                      {12.0, 13.2, 0.222, 0.242, 4.6, 3.1, 0.0165});
   // Documented failure: a ring in the cold inflow next to the held end goes to ρ < 0.
   check_noh<Axisymmetric, hvsph::Riemann>("noh-cyl", "riemann", {}, negative_rho);
+  // Documented failure of issue 18's riemann-sum: the time step collapses at t = 0.44 (a ring
+  // beside the axis; the compatible flux's hoop terms in RZ are open, docs/physics.md §7).
+  check_noh<Axisymmetric, hvsph::RiemannSum>("noh-cyl", "riemann-sum", {}, collapsed_step);
   // The free-ended slab (it failed, a ring on the axis jetting out of the end, before the RZ
   // pair mass was regularised near the axis).
   check_noh<Axisymmetric, hvsph::Standard<>>(

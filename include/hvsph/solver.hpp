@@ -275,6 +275,9 @@ class Solver {
       HVSPH_PARALLEL_FOR_MIN(bad)
       for (std::size_t i = 0; i < n; ++i) {
         update(i);
+        if constexpr (Evaluator::holds_density_floor) {
+          p.rho[i] = std::max(p.rho[i], s.evaluator_.density_floor(p, i));
+        }
         boundaries.after_stage(p, i);
         effects.after_stage(p, i);
         if (!detail::valid_particle(p, i)) bad = std::min(bad, i);

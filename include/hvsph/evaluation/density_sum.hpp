@@ -36,10 +36,11 @@ double lattice_kernel_sum(double eta) {
 }
 
 //! The summation density of the interactions that ask for it (I::DensityUpdate::summation):
-//! ρ_i = Σ_j m_j W(r_ij, h_i) / S over the particles of i's material and their ghosts, i itself
-//! included (interaction/density_update.hpp); with HybridDensity only where the own material's
+//! ρ_i = Σ_j m_j W(r_ij, h_i) / S over the particles (of i's own material where the policy says
+//! `per_material`) and their ghosts, i itself included (interaction/density_update.hpp); with
+//! HybridDensity only where the own material's
 //! Shepard sum Σ_j (m_j/ρ_j) W_ij / S reaches full_support; the others keep their continuity ρ,
-//! but not below their own sum.
+//! but not below their own sum. Held particles keep their ρ.
 //! Run by RateEvaluator (Ev) after the neighbour build and before the EOS; `summed[i]` says
 //! whose ρ it set. In Cartesian geometry each pair once for both particles, in the blocks of the
 //! pair pass (the same bits for any thread count); with ghosts or RZ a gather.
@@ -62,7 +63,7 @@ struct DensitySumPass {
         double sum_i = 0.0, shepard_i = 0.0;
         const double mass_i = D::kernel_mass(p.m[i], p.x[i]);
         for (const std::uint32_t j : ev.owned_neighbours_of(i, buffer)) {
-          if (p.material[j] != p.material[i]) continue;
+          if (Update::per_material && p.material[j] != p.material[i]) continue;
           const double r = (p.x[j] - p.x[i]).norm();
           const double mass_j = D::kernel_mass(p.m[j], p.x[j]);
           const double w_i = kernel(i, r), w_j = kernel(j, r);
@@ -85,7 +86,7 @@ struct DensitySumPass {
           double sum_i = 0.0, shepard_i = 0.0;
           for (const std::uint32_t j : neighbours_of(ev.search_, i, buffer)) {
             const std::size_t k = ev.source_of(j);
-            if (p.material[k] != p.material[i]) continue;
+            if (Update::per_material && p.material[k] != p.material[i]) continue;
             const double mass_j = D::kernel_mass(p.m[k], x[j]);
             const double w = kernel(i, (x[j] - p.x[i]).norm());
             sum_i += mass_j * w;
@@ -106,6 +107,10 @@ struct DensitySumPass {
       if constexpr (Update::hybrid) {
         take =
             (shepard[i] + mass_i / p.rho[i] * w_self) * inverse_lattice_sum >= update.full_support;
+      }
+      if (p.held[i]) {  // a held layer keeps its state, ρ too (boundary/held_layers.hpp)
+        summed[i] = 0;
+        continue;
       }
       summed[i] = take;
       const double rho_sum = (sum[i] + mass_i * w_self) * inverse_lattice_sum;

@@ -44,6 +44,14 @@ constexpr bool sums_density() {
   else
     return false;
 }
+//! Whether interaction I's density is HybridDensity's (I::DensityUpdate::hybrid).
+template <class I>
+constexpr bool hybrid_density() {
+  if constexpr (requires { I::DensityUpdate::hybrid; })
+    return I::DensityUpdate::hybrid;
+  else
+    return false;
+}
 //! Whether interaction I's contact solver reads the materials' shock slopes.
 template <class I>
 constexpr bool needs_shock_slope() {
@@ -204,6 +212,15 @@ class RateEvaluator {
 
   //! The lattice sum S(η) that the summation density divides by (sums_density only).
   double lattice_sum() const { return lattice_sum_; }
+  //! Whether the continuity ρ of a particle is held at a floor after every stage (HybridDensity).
+  static constexpr bool holds_density_floor = detail::hybrid_density<I>();
+  //! The floor of a hybrid particle's continuity ρ between evaluations: its own term of the
+  //! kernel sum, m_i W(0, h_i)/S, positive and known from the particle alone (so a restart
+  //! needs nothing saved); the evaluations hold it at the whole partial sum.
+  template <class P>
+  double density_floor(const P& p, std::size_t i) const {
+    return D::kernel_mass(p.m[i], p.x[i]) * K::template value<D::dims>(0.0, p.h[i]) / lattice_sum_;
+  }
   //! Whether the last evaluation set particle i's ρ by the kernel sum (sums_density only).
   const std::vector<std::uint8_t>& summed() const { return summed_; }
 

@@ -55,19 +55,24 @@ struct AcousticSolver {
 //! Two-shock approximate Riemann solver (Dukowicz 1985, J Comput Phys 61, 119): each
 //! side's impedance is its Hugoniot's, Z = ρ(c + A|U* - U|), where the shock velocity in the
 //! material is U_s = c + A u_p (a linear U_s-u_p solid: A = s; an ideal gas in the strong-shock
-//! limit: A = (γ + 1)/2); solved by fixed-point iteration from the acoustic solution (Z = ρc).
+//! limit: A = (γ + 1)/2); solved by fixed-point iteration from U* = the mean of the two sides.
 //! Where the acoustic impedance ρc is far too small (a cold gas hit at Mach 10⁴, Noh's problem)
 //! this gives the strong-shock pressure ρ A u_p² that the acoustic solver misses. In expansion
 //! (U* moving away from the side) the term still stiffens the side, which only adds dissipation.
 struct TwoShockSolver {
   static constexpr bool needs_shock_slope = true;
-  static constexpr int iterations = 2;  //!< beyond the acoustic start; the third changes < 1 %
+  static constexpr int iterations = 2;  //!< after the first solve; a third changes p* < 1 %
   static ContactSolve solve(const ContactSide& l, const ContactSide& r) {
-    ContactSolve s = acoustic_solve(l, r, l.rho * l.c, r.rho * r.c);
-    for (int k = 0; k < iterations; ++k) {
-      const double u_star = s.solution.u_star;
-      s = acoustic_solve(l, r, l.rho * (l.c + l.shock_slope * std::abs(u_star - l.u)),
-                         r.rho * (r.c + r.shock_slope * std::abs(u_star - r.u)));
+    const double half_jump = 0.5 * std::abs(r.u - l.u);  // |U* - U| of each side for U* = Ū
+    ContactSolve s = {};
+    double z_l = l.rho * (l.c + l.shock_slope * half_jump);
+    double z_r = r.rho * (r.c + r.shock_slope * half_jump);
+    for (int k = 0; k <= iterations; ++k) {
+      if (!(z_l + z_r > 0.0))
+        return {{0.5 * (l.u + r.u), 0.5 * (l.p + r.p)}, 0.0};  // cold, at rest
+      s = acoustic_solve(l, r, z_l, z_r);
+      z_l = l.rho * (l.c + l.shock_slope * std::abs(s.solution.u_star - l.u));
+      z_r = r.rho * (r.c + r.shock_slope * std::abs(s.solution.u_star - r.u));
     }
     return s;
   }

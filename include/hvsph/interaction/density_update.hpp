@@ -44,26 +44,32 @@ struct MassContinuity {
   static constexpr bool hybrid = false;
 };
 
-//! Summation density at every rate evaluation: ρ_i = Σ_j m_j W(r_ij, h_i) / S over the particles
-//! of i's own material, i itself included (Monaghan 1992, ARA&A 30, eq. 2.3; per material as
-//! Spheral sums when sumMassDensityOverAllNodeLists is off), with h_i from the ρ of the last
+//! Summation density at every rate evaluation: ρ_i = Σ_j m_j W(r_ij, h_i) / S over all particles,
+//! i itself included (Monaghan 1992, ARA&A 30, eq. 2.3): two gases in contact are one fluid to
+//! it (summed per material, each would read the other as vacuum, and the pressure at the contact
+//! would halve), with h_i from the ρ of the last
 //! evaluation by the smoothing rule (Price 2012, J Comput Phys 231, eq. 10). S = Σ_k W(|k|Δ, ηΔ)Δ^d
 //! is the same sum over the cubic lattice that every body of the project starts on, so a body at
-//! rest starts at exactly its set-up density (p = 0 for a solid at ρ0); without it a 3D lattice
-//! at η = 1.2 would start 0.4 % dense, 0.3 GPa in aluminium. Mass is exact; ρ follows the
-//! particles wherever they go, but a free surface reads the empty half of its kernel as low
-//! density (use HybridDensity for solids with free surfaces). The pair pass computes no rate.
+//! rest starts at exactly its set-up density (p = 0 for a solid at ρ0); without it the 1D
+//! lattice of the plate impacts (η = 1.45) would start 0.45 % dense, 0.33 GPa in aluminium. Mass is
+//! exact; ρ follows the particles wherever they go, but a free surface reads the empty half of its
+//! kernel as low density (use HybridDensity for solids with free surfaces). The pair pass computes
+//! no rate.
 struct SummationDensity {
   static constexpr bool kinematic = true;
   static constexpr bool mass_weighted = true;
   static constexpr bool summation = true;
   static constexpr bool hybrid = false;
+  static constexpr bool per_material = false;
 };
 
 //! Summation where the kernel support is full of the particle's own material, mass-weighted
 //! continuity (MassContinuity) elsewhere: near a free surface or another material (beyond the
 //! seed; after the hybrid of Spheral's HybridSumDensity). Full means that the Shepard sum of the
-//! own material, Σ_j (m_j/ρ_j) W_ij / S, is at least `full_support`. A continuity ρ never falls
+//! own material, Σ_j (m_j/ρ_j) W_ij / S, is at least `full_support` (so a summed particle has no
+//! other material within reach, and the sum is its own material's, as Spheral sums with
+//! sumMassDensityOverAllNodeLists off: across a steel/aluminium interface a sum would mix the
+//! densities of both). A continuity ρ never falls
 //! below the particle's own kernel sum, a lower bound of the density there: the mass-weighted
 //! rate does not vanish with ρ, and would take a freely expanding fragment below zero.
 struct HybridDensity {
@@ -71,7 +77,8 @@ struct HybridDensity {
   static constexpr bool mass_weighted = true;
   static constexpr bool summation = true;
   static constexpr bool hybrid = true;
-  double full_support = 0.97;
+  static constexpr bool per_material = true;
+  double full_support = 0.999;
 
   HybridDensity() = default;
   explicit HybridDensity(double full_support_) : full_support(full_support_) {

@@ -11,6 +11,7 @@ namespace hvsph {
 //! with the seed's own continuity only, and has no sign with a density that follows the particles.
 struct SeedEnergyFlux {
   static constexpr bool compatible = false;
+  static constexpr bool dissipates_in_expansion = true;
 };
 
 //! The compatible flux (beyond the seed): the contact pressure split as p* = p̄_Z + p_d, p̄_Z the
@@ -28,6 +29,17 @@ struct SeedEnergyFlux {
 //! K v_sig/ρ̄ replaced by the solver's impedance.
 struct CompatibleEnergyFlux {
   static constexpr bool compatible = true;
+  static constexpr bool dissipates_in_expansion = true;
+};
+
+//! The compatible flux with p_d = 0 for pairs that move apart: dissipation in compression only,
+//! as an artificial viscosity has it (Monaghan 1997, §4), so that a smooth release is
+//! isentropic. The acoustic solver's p_d < 0 of a separating pair heats the released material,
+//! and with a Grüneisen Γ0 ≈ 2 that heat pushes a free surface 0.9-1.4 % too fast at 6.7-10 km/s
+//! (docs/validation.md). Without it violent expansions (debris clouds in RZ) are less robust.
+struct CompatibleCompressionFlux {
+  static constexpr bool compatible = true;
+  static constexpr bool dissipates_in_expansion = false;
 };
 
 }  // namespace hvsph

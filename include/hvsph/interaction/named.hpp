@@ -36,7 +36,8 @@ struct NamedInteraction {
 //! `2` limited linear reconstruction, `-kc` the kinematic continuity of seed eq. (4), `-nc` no
 //! contact cohesion (p* ≥ min(p_i, p_j), NoContactCohesion), `-sum` summation density and
 //! `-hybrid` the hybrid density, each with the two-shock solver and the compatible energy flux
-//! (interaction/density_update.hpp, contact_solver.hpp, energy_flux.hpp).
+//! (interaction/density_update.hpp, contact_solver.hpp, energy_flux.hpp), `-cd` that flux
+//! dissipating in compression only.
 inline constexpr std::tuple named_interactions{
     NamedInteraction<Standard<>>{
         "standard",
@@ -65,6 +66,9 @@ inline constexpr std::tuple named_interactions{
         "riemann-hybrid-nc",
         "riemann-sum with the hybrid density (continuity near surfaces) and p* >= min(p_i, p_j) "
         "(solids)"},
+    NamedInteraction<RiemannHybridCompression>{
+        "riemann-hybrid-cd",
+        "riemann-sum with the hybrid density, dissipating in compression only (planar impacts)"},
 };
 
 //! A list of named interaction types: the subset of the table a program compiles, in the order

@@ -150,7 +150,7 @@ struct RiemannContact {
     // what the (reconstructed) velocity jump adds to p*, kept only with the sign of the closing
     // velocity: a guard against a reconstruction that turns the jump round
     double p_d = c.jump_pressure;
-    if (p_d * closing < 0.0) p_d = 0.0;
+    if (p_d * closing < 0.0 || (!Flux::dissipates_in_expansion && closing < 0.0)) p_d = 0.0;
     const double inverse_rho2_i = i.inverse_rho * i.inverse_rho;
     const double inverse_rho2_j = j.inverse_rho * j.inverse_rho;
     const double volume_sum = inverse_rho2_i + inverse_rho2_j;
@@ -222,6 +222,13 @@ using Riemann2Sum = RiemannContact<LinearReconstruction, SummationDensity, Acous
 //! cohesion, the two-shock contact solver and the compatible energy flux.
 using RiemannHybridNoCohesion = RiemannContact<PiecewiseConstant, HybridDensity, NoContactCohesion,
                                                TwoShockSolver, CompatibleEnergyFlux>;
+//! `riemann-hybrid-cd`, for planar impacts (beyond the seed, issue 18): the hybrid density, the
+//! two-shock solver and the compatible flux dissipating in compression only, so that a release
+//! wave stays isentropic (its free-surface velocity within 0.6 %, against 0.9-1.4 % with
+//! dissipation in expansion too, docs/validation.md).
+using RiemannHybridCompression =
+    RiemannContact<PiecewiseConstant, HybridDensity, AcousticContactPressure, TwoShockSolver,
+                   CompatibleCompressionFlux>;
 
 //! The seed's first-order Riemann-contact SPH.
 using Riemann = RiemannContact<PiecewiseConstant>;

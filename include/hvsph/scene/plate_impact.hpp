@@ -481,8 +481,9 @@ PlateImpactResult simulate_plate_impact(
 
 //! The interactions the plate-impact example compiles, by their names of
 //! hvsph/interaction/named.hpp.
-using PlateImpactInteractions = InteractionList<Standard<>, Riemann, RiemannKinematic, Riemann2,
-                                                RiemannSum, RiemannHybridNoCohesion>;
+using PlateImpactInteractions =
+    InteractionList<Standard<>, Riemann, RiemannKinematic, Riemann2, RiemannSum,
+                    RiemannHybridNoCohesion, RiemannHybridCompression>;
 
 //! A compiled interaction of the plate-impact runs under its run-time name (named.hpp: a name
 //! picks a type once).
