@@ -12,12 +12,14 @@
 // 1/16 of a permutation per step. The lattice is a cube of gas in vacuum: its faces expand, and
 // after about 58 steps (t ≈ 0.48 at η = 1.44, either integrator) the continuity density of a
 // corner particle of `riemann` goes negative, so every benchmark starts again from the lattice
-// after 40 steps (untimed; the first step of the new solver, too), but those of the summation
-// density (issue 18: `riemann-sum`), which carries the cube into vacuum and runs on.
+// after 40 steps (untimed; the first step of the new solver, too). The summation density (issue
+// 18: `riemann-sum`) carries the cube on into vacuum: step/riemann-sum-on runs it without
+// restarts (its steps then include the thinned-out cube, whose faces have many neighbours).
 //
-// step/riemann-sum against step/riemann-mass (issue 18): the same scheme (two-shock solver,
-// compatible flux) with ρ from the kernel sum at every evaluation, or integrated by the
-// mass-weighted continuity: the ratio of their times is what the summation pass costs in a step.
+// step/riemann-sum against step/riemann-mass (issue 18), both restarted as above: the same scheme
+// (two-shock solver, compatible flux) with ρ from the kernel sum at every evaluation, or
+// integrated by the mass-weighted continuity: the ratio of their times is what the summation
+// pass costs in a step.
 //
 // check_share: the solver checks every particle's x, v, ρ, e for finiteness and ρ > 0 after
 // each RK stage (Solver::valid, fused into the update loops). Each iteration here also runs that
@@ -57,10 +59,10 @@ using RiemannMass = hvsph::RiemannContact<hvsph::PiecewiseConstant, hvsph::MassC
                                           hvsph::AcousticContactPressure, hvsph::TwoShockSolver,
                                           hvsph::CompatibleEnergyFlux>;
 
-template <class I, hvsph::Integrator integrator = hvsph::Integrator::ssp_rk2>
+template <class I, hvsph::Integrator integrator = hvsph::Integrator::ssp_rk2, bool restarts = true>
 void step(benchmark::State& state) {
-  // the summation density needs no fresh lattice (module comment)
-  constexpr bool restarts = !hvsph::detail::sums_density<I>();
+  static_assert(restarts || hvsph::detail::sums_density<I>(),
+                "only the summation density carries the cube on (module comment)");
   if (!bench::set_threads(state, state.range(2))) return;
   const auto make = [&] {
     return bench::make_solver<Space, I>(static_cast<std::size_t>(state.range(0)),
@@ -140,6 +142,9 @@ BENCHMARK(step<hvsph::Riemann, hvsph::Integrator::leapfrog>)
     ->Apply(steps);
 BENCHMARK(step<hvsph::RiemannSum>)->Name("step/riemann-sum")->Apply(summation_steps);
 BENCHMARK(step<RiemannMass>)->Name("step/riemann-mass")->Apply(summation_steps);
+BENCHMARK(step<hvsph::RiemannSum, hvsph::Integrator::ssp_rk2, false>)
+    ->Name("step/riemann-sum-on")
+    ->Apply(summation_steps);
 BENCHMARK(state_check)
     ->Name("state_check")
     ->ArgNames({"n", "threads"})
