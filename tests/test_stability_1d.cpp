@@ -46,6 +46,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -285,6 +286,12 @@ const CaseSettings& settings_of(const std::string& case_name) {
 
 void check_case(const std::string& case_name,
                 hvsph::Integrator integrator = hvsph::Integrator::ssp_rk2) {
+  // The sanitizer workflow (CMakePresets.json, test preset ci-asan) runs the SSP-RK2 half; the
+  // leapfrog half runs in the ci workflow (g++ Release), which runs every case.
+  if (integrator == hvsph::Integrator::leapfrog && std::getenv("HVSPH_STRESS_SSP_RK2_ONLY")) {
+    MESSAGE("HVSPH_STRESS_SSP_RK2_ONLY: the leapfrog half runs in the ci workflow");
+    return;
+  }
 #ifdef _OPENMP
   // At most 400 particles: on CI's two cores threads cost more than they gain (12.7 s against
   // 8.7 s for LeBlanc on 2 and 1 threads), and results do not depend on the thread count.
