@@ -360,6 +360,40 @@ TEST_CASE("noh planar 1D") {
   check_noh<Line, hvsph::Riemann2Sum>("noh-planar", "riemann2-sum",
                                       {3.96, 4.04, 0.198, 0.202, 3.1, 0.55, 4e-5});
 }
+//! ∫|ρ - ρ_exact| dx over 0.05 ≤ |x| ≤ 0.35 of planar Noh at t = 0.6 (mean of the two sides; a
+//! particle's volume m/ρ as its dx), the measure of Spheral's Noh regression references.
+template <class I>
+double noh_planar_l1(double spacing) {
+  hvsph::NohImplosion noh;
+  noh.spacing = spacing;
+  GasSolver<Line, I>* solver = nullptr;
+  std::unique_ptr<GasSolver<Line, I>> owner;
+  const Outcome o = run_checked<Line, I>(noh.build<Line>(), noh.eos(), noh.end_time, solver, owner);
+  REQUIRE_MESSAGE(!o.faulted, o.fault);
+  const hvsph::Particles<Line>& p = solver->particles();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = std::abs(p.x[i][0]);
+    if (r < 0.05 || r > 0.35) continue;
+    const double exact = r < noh.shock_radius() ? noh.post_shock_density(1) : noh.density;
+    sum += std::abs(p.rho[i] - exact) * p.m[i] / p.rho[i];
+  }
+  return 0.5 * sum;
+}
+
+// Issue 18's goal at 100 particles per unit length (Δ = 0.01): ≤ 0.015, where Spheral's
+// regression references are 0.048 (GSPH) and 0.054 (SPH). Measured: riemann 0.511,
+// standard 0.113, riemann-sum 0.0148, riemann2-sum 0.0118 (0.0073 and 0.0058 at Δ = 0.005).
+TEST_CASE("noh planar 1D: the density error integral of issue 18's schemes") {
+  one_thread();
+  const double sum = noh_planar_l1<hvsph::RiemannSum>(0.01);
+  const double reconstructed = noh_planar_l1<hvsph::Riemann2Sum>(0.01);
+  MESSAGE("∫|ρ - ρ_exact| over [0.05, 0.35], Δ = 0.01: riemann-sum " << sum << ", riemann2-sum "
+                                                                     << reconstructed);
+  CHECK(sum <= 0.015);
+  CHECK(reconstructed <= 0.015);
+}
+
 TEST_CASE("noh cylindrical RZ") {
   check_noh<Axisymmetric, hvsph::Standard<>>("noh-cyl", "standard",
                                              {13.0, 14.4, 0.215, 0.235, 13.0, 0.75, 0.035});
