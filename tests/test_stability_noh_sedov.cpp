@@ -477,6 +477,24 @@ TEST_CASE("noh sedov: set-ups name bad parameters") {
     if (p.x[i].norm() > sedov.deposit_radius) mass += p.m[i];
   }
   CHECK(internal == doctest::Approx(sedov.blast_energy + mass * sedov.ambient_energy));
+  // through the kernel: Σ m e = E + the whole gas's ambient energy, the centre hottest (summed
+  // in long double: 512000 terms in double lose 1e-11 of the sum)
+  sedov.deposit_through_kernel = true;
+  const auto q = sedov.build<Space>();
+  long double kernel_internal = 0.0L, total_mass = 0.0L;
+  double hottest = 0.0, hottest_r = 1.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    kernel_internal += static_cast<long double>(q.m[i]) * q.e[i];
+    total_mass += q.m[i];
+    if (q.e[i] > hottest) {
+      hottest = q.e[i];
+      hottest_r = q.x[i].norm();
+    }
+  }
+  CHECK(static_cast<double>(kernel_internal) ==
+        doctest::Approx(static_cast<double>(sedov.blast_energy + total_mass * sedov.ambient_energy))
+            .epsilon(1e-13));
+  CHECK(hottest_r < sedov.spacing);  // one of the eight particles next to the origin
 }
 
 namespace {
@@ -523,4 +541,23 @@ TEST_CASE("noh sedov 3D: runs, keeps mass and energy, shock where measured") {
 TEST_CASE("noh sedov 3D: shock radius within 3 % (known miss at Δ = 0.08)" *
           doctest::should_fail()) {
   CHECK(sedov_3d().shock == doctest::Approx(sedov_3d_setup().shock_radius()).epsilon(0.03));
+}
+
+// Issue 18's Sedov goal, a measurement of 80 s and more, skipped in CI: run it with
+//   build/release/tests/test_stability_noh_sedov --no-skip -tc="*0.034*"
+// Measured (one thread): riemann-sum R = 0.4657 (+1.6 %), peak ρ 2.39, 110 592 particles, 144
+// steps, 78 s; standard +3.4 % (peak ρ 1.92, 95 steps, 35 s; at Δ = 0.05 +6.3 %, 0.08 +15.7 %).
+TEST_CASE("noh sedov 3D at Δ = 0.034: riemann-sum's shock radius within 3 % (measurement)" *
+          doctest::skip()) {
+  one_thread();
+  hvsph::SedovBlast sedov;
+  sedov.spacing = 0.034;
+  sedov.extent = 0.8;
+  sedov.deposit_radius = 0.1;
+  const Outcome o = run_sedov<Space, hvsph::RiemannSum>(sedov);
+  REQUIRE_MESSAGE(!o.faulted, o.fault);
+  MESSAGE("riemann-sum, Δ = 0.034: R " << o.shock << " (" << sedov.shock_radius() << "), peak ρ "
+                                       << o.peak_rho << ", " << o.particles << " particles, "
+                                       << o.steps << " steps, " << o.wall_seconds << " s");
+  CHECK(o.shock == doctest::Approx(sedov.shock_radius()).epsilon(0.03));
 }

@@ -18,6 +18,7 @@
 #include "hvsph/dimension/axisymmetric.hpp"
 #include "hvsph/dimension/cartesian.hpp"
 #include "hvsph/eos/ideal_gas.hpp"
+#include "hvsph/kernel/cubic_bspline.hpp"
 #include "hvsph/particles.hpp"
 
 namespace hvsph {
@@ -41,6 +42,10 @@ struct SedovBlast {
   double extent = 0.8;           //!< half-size of the domain (RZ: z ∈ [-L, L], r ∈ [0, L])
   double spacing = 0.02;         //!< lattice spacing Δ
   double deposit_radius = 0.04;  //!< particles within this distance of the origin get E
+  //! false: E as one specific energy over the particles within deposit_radius; true: E spread
+  //! with the weights of the cubic B-spline W(|x|, deposit_radius/2), which reaches zero at
+  //! deposit_radius, so the blast starts smooth on the scale of the kernel (issue 18, item 6).
+  bool deposit_through_kernel = false;
 
   //! Throws std::invalid_argument naming the first bad parameter.
   void validate() const {
@@ -99,20 +104,29 @@ struct SedovBlast {
         }
       }
     }
-    // E as a uniform specific energy over the mass within deposit_radius (Σ m e = E exactly).
+    // E over the mass within deposit_radius, with weight 1 or W(|x|, deposit_radius/2):
+    // e_i += E w_i / Σ_j m_j w_j, so that Σ m e = E exactly (plus the ambient gas's).
+    const auto weight = [&](const typename D::Vector& x) {
+      return deposit_through_kernel
+                 ? CubicBSpline::value<3>(x.norm() / (0.5 * deposit_radius), 0.5 * deposit_radius)
+                 : 1.0;
+    };
     double hot_mass = 0.0;
     std::vector<std::size_t> hot;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.x[i].norm() <= deposit_radius) {
+      if (p.x[i].norm() <= deposit_radius && weight(p.x[i]) > 0.0) {
         hot.push_back(i);
-        hot_mass += p.m[i];
+        hot_mass += p.m[i] * weight(p.x[i]);
       }
     }
     if (hot.empty()) {
       throw std::invalid_argument("SedovBlast: no particle within deposit_radius " +
                                   detail::to_text(deposit_radius));
     }
-    for (const std::size_t i : hot) p.e[i] = blast_energy / hot_mass;
+    for (const std::size_t i : hot) {
+      p.e[i] = deposit_through_kernel ? ambient_energy + blast_energy * weight(p.x[i]) / hot_mass
+                                      : blast_energy / hot_mass;
+    }
     return p;
   }
 };
