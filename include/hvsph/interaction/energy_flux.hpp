@@ -35,7 +35,7 @@ struct CompatibleEnergyFlux {
 //! The compatible flux with p_d = 0 for pairs that move apart: dissipation in compression only,
 //! as an artificial viscosity has it (Monaghan 1997, §4), so that a smooth release is
 //! isentropic. The acoustic solver's p_d < 0 of a separating pair heats the released material,
-//! and with a Grüneisen Γ0 ≈ 2 that heat pushes a free surface 0.9-1.4 % too fast at 6.7-10 km/s
+//! and with a Grüneisen Γ0 ≈ 2 that heat pushes a free surface 0.8-1.3 % too fast at 6.7-10 km/s
 //! (docs/validation.md). Without it violent expansions (debris clouds in RZ) are less robust.
 struct CompatibleCompressionFlux {
   static constexpr bool compatible = true;

@@ -224,7 +224,7 @@ using RiemannHybridNoCohesion = RiemannContact<PiecewiseConstant, HybridDensity,
                                                TwoShockSolver, CompatibleEnergyFlux>;
 //! `riemann-hybrid-cd`, for planar impacts (beyond the seed, issue 18): the hybrid density, the
 //! two-shock solver and the compatible flux dissipating in compression only, so that a release
-//! wave stays isentropic (its free-surface velocity within 0.6 %, against 0.9-1.4 % with
+//! wave stays isentropic (its free-surface velocity within 0.6 %, against 0.8-1.3 % with
 //! dissipation in expansion too, docs/validation.md).
 using RiemannHybridCompression =
     RiemannContact<PiecewiseConstant, HybridDensity, AcousticContactPressure, TwoShockSolver,
