@@ -1,8 +1,8 @@
 // ctest-labels: unit acceptance
 // The density updates of issue 18 (interaction/density_update.hpp, evaluation/density_sum.hpp):
 // the lattice sum that the summation density divides by, a lattice at rest summed to exactly
-// its set-up density, each material summed on its own, the hybrid density's choice of summed
-// particles and its floor, and a ball of gas expanding freely into vacuum, which the seed's
+// its set-up density, the hybrid density's choice of the particles it sums (each material on its
+// own) and its floor, and a ball of gas expanding freely into vacuum, which the seed's
 // continuity takes below zero and the summation density carries to t = 1.2 (an acceptance run of
 // 2 s: labelled so that the sanitizer workflow, which runs the stress suites' summation-density
 // cases, does not run it again at ten times the cost).
