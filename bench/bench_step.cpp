@@ -61,7 +61,7 @@ using RiemannMass = hvsph::RiemannContact<hvsph::PiecewiseConstant, hvsph::MassC
 
 template <class I, hvsph::Integrator integrator = hvsph::Integrator::ssp_rk2, bool restarts = true>
 void step(benchmark::State& state) {
-  static_assert(restarts || hvsph::detail::sums_density<I>(),
+  static_assert(restarts || hvsph::detail::DensityUpdateOf<I>::type::summation,
                 "only the summation density carries the cube on (module comment)");
   if (!bench::set_threads(state, state.range(2))) return;
   const auto make = [&] {

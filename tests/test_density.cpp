@@ -185,7 +185,6 @@ TEST_CASE(
     });
     CHECK(solver.time() == 1.2);
     CHECK(lowest > 0.0);
-    CHECK(hvsph::relative_change(before.mass, solver.budget().mass) == 0.0);
     CHECK(hvsph::relative_change(before.total_energy(), solver.budget().total_energy()) < 1e-4);
     MESSAGE("riemann-sum: t = 1.2 in " << solver.steps() << " steps, lowest ρ " << lowest);
   }

@@ -78,6 +78,7 @@ struct Outcome {
   double wall_rho = 0.0;       //!< mean ρ of the innermost particles
   double wall_e = 0.0;         //!< mean e of the innermost particles
   double peak_rho = 0.0;       //!< Sedov: peak of the binned median density
+  double peak_radius = 0.0;    //!< Sedov: the centre of the peak's bin
   std::size_t particles = 0, steps = 0;
   double wall_seconds = 0.0;
 };
@@ -248,6 +249,7 @@ Outcome run_sedov(const hvsph::SedovBlast& sedov) {
     }
   }
   o.peak_rho = profile[peak];
+  o.peak_radius = (static_cast<double>(peak) + 0.5) * width;
   o.shock = crossing_down(profile, width, (static_cast<double>(peak) + 0.5) * width,
                           0.5 * (o.peak_rho + sedov.density));
   return o;
@@ -543,21 +545,36 @@ TEST_CASE("noh sedov 3D: shock radius within 3 % (known miss at Δ = 0.08)" *
   CHECK(sedov_3d().shock == doctest::Approx(sedov_3d_setup().shock_radius()).epsilon(0.03));
 }
 
-// Issue 18's Sedov goal, a measurement of 80 s and more, skipped in CI: run it with
-//   build/release/tests/test_stability_noh_sedov --no-skip -tc="*0.034*"
-// Measured (one thread): riemann-sum R = 0.4657 (+1.6 %), peak ρ 2.39, 110 592 particles, 144
-// steps, 78 s; standard +3.4 % (peak ρ 1.92, 95 steps, 35 s; at Δ = 0.05 +6.3 %, 0.08 +15.7 %).
-TEST_CASE("noh sedov 3D at Δ = 0.034: riemann-sum's shock radius within 3 % (measurement)" *
+// Issue 18's Sedov goal and the figures of docs/validation.md behind it, a measurement of about
+// 5 minutes, skipped in CI: run it with
+//   build/release/tests/test_stability_noh_sedov --no-skip -tc="*measurement*" -s
+// It prints standard and riemann-sum at Δ = 0.08, 0.05 and 0.034, the energy deposited uniformly
+// and, at 0.05, through the kernel (SedovBlast::deposit_through_kernel, R_dep = 2.4 Δ). Measured
+// (one thread): riemann-sum R +13.6, +3.3, +1.6 % (peak ρ 1.39, 2.01, 2.39); standard +15.7,
+// +6.3, +3.4 % (1.29, 1.60, 1.92); through the kernel at 0.05: +3.5 % and +6.4 %.
+TEST_CASE("noh sedov 3D: riemann-sum's shock radius within 3 % at Δ = 0.034 (measurement)" *
           doctest::skip()) {
   one_thread();
-  hvsph::SedovBlast sedov;
-  sedov.spacing = 0.034;
-  sedov.extent = 0.8;
-  sedov.deposit_radius = 0.1;
-  const Outcome o = run_sedov<Space, hvsph::RiemannSum>(sedov);
-  REQUIRE_MESSAGE(!o.faulted, o.fault);
-  MESSAGE("riemann-sum, Δ = 0.034: R " << o.shock << " (" << sedov.shock_radius() << "), peak ρ "
-                                       << o.peak_rho << ", " << o.particles << " particles, "
-                                       << o.steps << " steps, " << o.wall_seconds << " s");
-  CHECK(o.shock == doctest::Approx(sedov.shock_radius()).epsilon(0.03));
+  const auto run = [](const char* name, auto interaction, double spacing, bool kernel) {
+    hvsph::SedovBlast sedov;
+    sedov.spacing = spacing;
+    sedov.extent = 0.8;
+    sedov.deposit_through_kernel = kernel;
+    sedov.deposit_radius = kernel ? 2.4 * spacing : std::max(0.1, 1.25 * spacing);
+    const Outcome o = run_sedov<Space, decltype(interaction)>(sedov);
+    REQUIRE_MESSAGE(!o.faulted, o.fault);
+    MESSAGE(name << ", Δ = " << spacing << (kernel ? ", through the kernel" : "") << ": R "
+                 << o.shock << " (" << 100 * (o.shock / sedov.shock_radius() - 1) << " %), peak ρ "
+                 << o.peak_rho << " at r = " << o.peak_radius << ", " << o.particles
+                 << " particles, " << o.steps << " steps, " << o.wall_seconds << " s");
+    return o.shock / sedov.shock_radius() - 1.0;
+  };
+  for (const double spacing : {0.08, 0.05}) {
+    run("standard", hvsph::Standard<>{}, spacing, false);
+    run("riemann-sum", hvsph::RiemannSum{}, spacing, false);
+  }
+  run("standard", hvsph::Standard<>{}, 0.05, true);
+  run("riemann-sum", hvsph::RiemannSum{}, 0.05, true);
+  run("standard", hvsph::Standard<>{}, 0.034, false);
+  CHECK(std::abs(run("riemann-sum", hvsph::RiemannSum{}, 0.034, false)) <= 0.03);
 }

@@ -87,7 +87,9 @@ struct DensitySumPass {
           for (const std::uint32_t j : neighbours_of(ev.search_, i, buffer)) {
             const std::size_t k = ev.source_of(j);
             if (Update::per_material && p.material[k] != p.material[i]) continue;
-            const double mass_j = D::kernel_mass(p.m[k], x[j]);
+            // a ghost's planar mass is its source's (RZ: per particle, no division per pair)
+            double mass_j = p.m[k];
+            if constexpr (D::has_geometric_sources) mass_j = ev.kernel_mass_[k];
             const double w = kernel(i, (x[j] - p.x[i]).norm());
             sum_i += mass_j * w;
             if constexpr (Update::hybrid) shepard_i += mass_j / p.rho[k] * w;

@@ -18,6 +18,7 @@
 #include "hvsph/evaluation/gradients.hpp"
 #include "hvsph/evaluation/pair_pass.hpp"
 #include "hvsph/evaluation/rates.hpp"
+#include "hvsph/interaction/density_update.hpp"
 #include "hvsph/interaction/pair.hpp"
 #include "hvsph/particles.hpp"
 
@@ -36,22 +37,17 @@ template <class D>
 requires D::has_geometric_sources struct GeometricSumOf<D> {
   using type = typename D::HoopSum;
 };
-//! Whether interaction I sets ρ by a kernel sum (I::DensityUpdate::summation).
+//! Interaction I's density policy (I::DensityUpdate), or none of the flags for an interaction
+//! that declares none (interaction/density_update.hpp).
 template <class I>
-constexpr bool sums_density() {
-  if constexpr (requires { I::DensityUpdate::summation; })
-    return I::DensityUpdate::summation;
-  else
-    return false;
-}
-//! Whether interaction I's density is HybridDensity's (I::DensityUpdate::hybrid).
+struct DensityUpdateOf {
+  using type = DensityUpdateFlags;
+};
 template <class I>
-constexpr bool hybrid_density() {
-  if constexpr (requires { I::DensityUpdate::hybrid; })
-    return I::DensityUpdate::hybrid;
-  else
-    return false;
-}
+requires requires { typename I::DensityUpdate; }
+struct DensityUpdateOf<I> {
+  using type = typename I::DensityUpdate;
+};
 //! Whether interaction I's contact solver reads the materials' shock slopes.
 template <class I>
 constexpr bool needs_shock_slope() {
@@ -86,7 +82,7 @@ class RateEvaluator {
   using KernelType = K;
   using Interaction = I;
   //! Whether ρ comes from the kernel sum (evaluation/density_sum.hpp) rather than a rate alone.
-  static constexpr bool sums_density = detail::sums_density<I>();
+  static constexpr bool sums_density = detail::DensityUpdateOf<I>::type::summation;
 
   //! Whether any boundary keeps ghost images (the RZ axis, a reflecting wall).
   static constexpr bool has_ghosts = Bounds::mirror_count > 0;
@@ -213,7 +209,7 @@ class RateEvaluator {
   //! The lattice sum S(η) that the summation density divides by (sums_density only).
   double lattice_sum() const { return lattice_sum_; }
   //! Whether the continuity ρ of a particle is held at a floor after every stage (HybridDensity).
-  static constexpr bool holds_density_floor = detail::hybrid_density<I>();
+  static constexpr bool holds_density_floor = detail::DensityUpdateOf<I>::type::hybrid;
   //! The floor of a hybrid particle's continuity ρ between evaluations: its own term of the
   //! kernel sum, m_i W(0, h_i)/S, positive and known from the particle alone (so a restart
   //! needs nothing saved); the evaluations hold it at the whole partial sum.

@@ -9,39 +9,38 @@ namespace hvsph {
 // conserves). Each policy says whether the pair pass computes a continuity rate (`kinematic`:
 // through the particles' velocities, else through the contact velocity U*), with which weights
 // (`mass_weighted`: m_j, else the volumes m_j/ρ_j), and whether the rate evaluator sets ρ from the
-// kernel sum (`summation`, `hybrid`).
+// kernel sum (`summation`, `hybrid`), over the own material only (`per_material`).
+
+//! What a density policy says, all false: a policy derives from it and sets what it does.
+struct DensityUpdateFlags {
+  static constexpr bool kinematic = false;
+  static constexpr bool mass_weighted = false;
+  static constexpr bool summation = false;
+  static constexpr bool hybrid = false;
+  static constexpr bool per_material = false;
+};
 
 //! Continuity through the contact velocity, seed eq. (11) as the project read it before issue
 //! 18: dρ_i/dt = -2ρ_i Σ (m_j/ρ_j)(U_i - U*) W'/h. U* carries the pressure term
 //! -(p_j - p_i)/(Z_i + Z_j), a diffusion of density that moves no particle: behind a strong shock
 //! ρ stays below what the particles' spacing says (docs/validation.md, "density update").
-struct ContactContinuity {
-  static constexpr bool kinematic = false;
-  static constexpr bool mass_weighted = false;
-  static constexpr bool summation = false;
-  static constexpr bool hybrid = false;
-};
+struct ContactContinuity : DensityUpdateFlags {};
 
 //! Continuity through the particles' own velocities with the neighbours' volumes,
 //! dρ_i/dt = ρ_i Σ (m_j/ρ_j)(v_i - v_j)·∇_i W_ij (seed eq. 4 with m_j ρ_j/ρ_j read as m_j ρ_i/ρ_j,
 //! the form of standard SPH here): where ρ runs low by a factor f the divergence it sums runs high
 //! by 1/f, which feeds an expansion into vacuum.
-struct KinematicContinuity {
+struct KinematicContinuity : DensityUpdateFlags {
   static constexpr bool kinematic = true;
-  static constexpr bool mass_weighted = false;
-  static constexpr bool summation = false;
-  static constexpr bool hybrid = false;
 };
 
 //! Continuity with mass weights, dρ_i/dt = Σ m_j (v_i - v_j)·∇_i W_ij: seed eq. (4) read
 //! literally (m_j ρ_j/ρ_j = m_j), the time derivative of the kernel sum at fixed h. No volume of a
 //! neighbour enters, so a density deficit does not feed on itself; ρ starts from the set-up's
 //! values, so free surfaces keep their density.
-struct MassContinuity {
+struct MassContinuity : DensityUpdateFlags {
   static constexpr bool kinematic = true;
   static constexpr bool mass_weighted = true;
-  static constexpr bool summation = false;
-  static constexpr bool hybrid = false;
 };
 
 //! Summation density at every rate evaluation: ρ_i = Σ_j m_j W(r_ij, h_i) / S over all particles,
@@ -55,12 +54,8 @@ struct MassContinuity {
 //! exact; ρ follows the particles wherever they go, but a free surface reads the empty half of its
 //! kernel as low density (use HybridDensity for solids with free surfaces). The pair pass computes
 //! no rate.
-struct SummationDensity {
-  static constexpr bool kinematic = true;
-  static constexpr bool mass_weighted = true;
+struct SummationDensity : MassContinuity {
   static constexpr bool summation = true;
-  static constexpr bool hybrid = false;
-  static constexpr bool per_material = false;
 };
 
 //! Summation where the kernel support is full of the particle's own material, mass-weighted
@@ -72,10 +67,7 @@ struct SummationDensity {
 //! densities of both). A continuity ρ never falls
 //! below the particle's own kernel sum, a lower bound of the density there: the mass-weighted
 //! rate does not vanish with ρ, and would take a freely expanding fragment below zero.
-struct HybridDensity {
-  static constexpr bool kinematic = true;
-  static constexpr bool mass_weighted = true;
-  static constexpr bool summation = true;
+struct HybridDensity : SummationDensity {
   static constexpr bool hybrid = true;
   static constexpr bool per_material = true;
   double full_support = 0.999;
