@@ -79,6 +79,7 @@ StateOf<I> state_of(const Particle& q) {
   s.p = q.p;
   s.c = q.c;
   s.shock_slope = 4.0 / 3.0;  // (γ + 1)/2 of γ = 5/3 (read by the two-shock solver only)
+  s.gamma = 5.0 / 3.0;        // read by the exact gas solver only
   if constexpr (I::needs_gradients) {
     s.grad_p = V(q.grad_p);
     s.strain_rate(0, 0) = q.grad_v;
@@ -503,7 +504,7 @@ TEST_CASE("PairState: a state whose 1/ρ was not set makes the rates NaN, not si
 
 TEST_CASE_TEMPLATE("compatible flux: each particle's entropy production per pair is >= 0", I,
                    RiemannSum, Riemann2Sum, RiemannHybridNoCohesion,
-                   hvsph::RiemannHybridCompression) {
+                   hvsph::RiemannHybridCompression, hvsph::RiemannHllcSum, hvsph::RiemannExactSum) {
   // T ds_i/dt = de_i/dt - (p_i/ρ_i²) dρ_i/dt with the mass-weighted continuity of i's own kernel,
   // dρ_i/dt = -m_j W'(r, h_i)(U_i - U_j) (docs/physics.md §7): what the pair gives each side
   // beyond the reversible work is ½ m_j p_d (1/ρ_i² + 1/ρ_j²)(v_i - v_j)·∇W ≥ 0.
@@ -560,4 +561,58 @@ TEST_CASE("TwoShockSolver: cold gas colliding at ±u gives the strong-shock stat
   CHECK(same.solution.p_star == seed.p_star);
   CHECK(same.jump_pressure ==
         doctest::Approx(seed.p_star - (0.7 * 2.0 + 1.5 * 1.0) / 2.2).epsilon(1e-14));
+}
+
+TEST_CASE("HllcSolver: the acoustic solve with Davis's impedances; cold gas at ±u") {
+  // Toro 2009 §10.4: p* = p_L + ρ_L (S_L - u_L)(S* - u_L) with S* of the same waves, which is
+  // the acoustic solution for Z_L = ρ_L (u_L - S_L), Z_R = ρ_R (S_R - u_R)
+  const hvsph::ContactSide l{0.3, 2.0, 1.5, 1.1}, r{-0.2, 1.0, 0.7, 0.9};
+  const double s_l = std::min(0.3 - 1.1, -0.2 - 0.9), s_r = std::max(0.3 + 1.1, -0.2 + 0.9);
+  const hvsph::ContactSolve s = hvsph::HllcSolver::solve(l, r);
+  const double p_l = 2.0 + 1.5 * (s_l - 0.3) * (s.solution.u_star - 0.3);  // from the left
+  const double p_r = 1.0 + 0.7 * (s_r + 0.2) * (s.solution.u_star + 0.2);  // from the right
+  CHECK(s.solution.p_star == doctest::Approx(p_l).epsilon(1e-14));
+  CHECK(s.solution.p_star == doctest::Approx(p_r).epsilon(1e-14));
+  // Toro's S* (eq. of §10.4.2) for the same waves
+  const double s_star = (1.0 - 2.0 + 1.5 * 0.3 * (s_l - 0.3) - 0.7 * -0.2 * (s_r + 0.2)) /
+                        (1.5 * (s_l - 0.3) - 0.7 * (s_r + 0.2));
+  CHECK(s.solution.u_star == doctest::Approx(s_star).epsilon(1e-14));
+  // cold gas colliding at ±1: Z = ρ Δu = 2 each side, p* = 2 (the Hugoniot's 4/3 times 1.5)
+  const hvsph::ContactSolve cold =
+      hvsph::HllcSolver::solve({1.0, 0.0, 1.0, 0.0}, {-1.0, 0.0, 1.0, 0.0});
+  CHECK(cold.solution.u_star == 0.0);
+  CHECK(cold.solution.p_star == doctest::Approx(2.0).epsilon(1e-14));
+  CHECK(cold.jump_pressure == doctest::Approx(2.0).epsilon(1e-14));
+  // at rest and cold: no division by zero
+  const hvsph::ContactSolve rest =
+      hvsph::HllcSolver::solve({0.0, 0.0, 1.0, 0.0}, {0.0, 0.0, 1.0, 0.0});
+  CHECK(rest.solution.p_star == 0.0);
+}
+
+TEST_CASE("ExactGasSolver: the exact star state of ExactRiemann, the jump pressure from rest") {
+  // Sod's states (Toro 2009 test 1): p* = 0.30313, u* = 0.92745
+  const double g = 1.4;
+  const hvsph::ContactSide l{0.0, 1.0, 1.0, std::sqrt(1.4), 0.0, g};
+  const hvsph::ContactSide r{0.0, 0.1, 0.125, std::sqrt(1.4 * 0.1 / 0.125), 0.0, g};
+  const hvsph::ContactSolve s = hvsph::ExactGasSolver::solve(l, r);
+  const hvsph::ExactRiemann exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, g);
+  CHECK(s.solution.p_star == exact.p_star());
+  CHECK(s.solution.u_star == exact.u_star());
+  CHECK(s.solution.p_star == doctest::Approx(0.30313).epsilon(1e-4));
+  CHECK(s.jump_pressure == 0.0);  // no velocity jump
+  // cold gas colliding at ±1 (p = 0 taken as the smallest normal double): the strong shock's
+  // p* = ρ (γ + 1)/2 u² = 4/3 for γ = 5/3
+  const hvsph::ContactSide cl{1.0, 0.0, 1.0, 0.0, 0.0, 5.0 / 3.0},
+      cr{-1.0, 0.0, 1.0, 0.0, 0.0, 5.0 / 3.0};
+  const hvsph::ContactSolve cold = hvsph::ExactGasSolver::solve(cl, cr);
+  CHECK(cold.solution.p_star == doctest::Approx(4.0 / 3.0).epsilon(1e-12));
+  CHECK(std::abs(cold.solution.u_star) <= 1e-12);
+  CHECK(cold.jump_pressure == doctest::Approx(4.0 / 3.0).epsilon(1e-12));
+  // separating fast enough for a vacuum: p* = 0, the jump pressure -p of the states at rest
+  const hvsph::ContactSide vl{-5.0, 0.4, 1.0, std::sqrt(1.4 * 0.4), 0.0, g};
+  const hvsph::ContactSide vr{5.0, 0.4, 1.0, std::sqrt(1.4 * 0.4), 0.0, g};
+  const hvsph::ContactSolve vac = hvsph::ExactGasSolver::solve(vl, vr);
+  CHECK(vac.solution.p_star == 0.0);
+  CHECK(vac.solution.u_star == doctest::Approx(0.0).epsilon(1e-14));
+  CHECK(vac.jump_pressure == doctest::Approx(-0.4).epsilon(1e-12));
 }

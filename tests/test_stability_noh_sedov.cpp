@@ -79,6 +79,8 @@ struct Outcome {
   double wall_e = 0.0;         //!< mean e of the innermost particles
   double peak_rho = 0.0;       //!< Sedov: peak of the binned median density
   double peak_radius = 0.0;    //!< Sedov: the centre of the peak's bin
+  double kinetic_share = 0.0;  //!< Sedov: kinetic energy / total energy at the end
+  double inner_share = 0.0;    //!< Sedov: share of the total energy within R_exact/2
   std::size_t particles = 0, steps = 0;
   double wall_seconds = 0.0;
 };
@@ -124,11 +126,14 @@ double crossing_down(const std::vector<double>& profile, double width, double fr
 //! Runs the solver to t_end on one thread, checking every step (see the file comment).
 template <class D, class I>
 Outcome run_checked(hvsph::Particles<D> particles, const hvsph::IdealGas& eos, double t_end,
-                    GasSolver<D, I>*& keep, std::unique_ptr<GasSolver<D, I>>& owner) {
+                    GasSolver<D, I>*& keep, std::unique_ptr<GasSolver<D, I>>& owner,
+                    double eta = 0.0) {
   Outcome o;
   hvsph::SolverSettings settings;
-  // 1D: the shock tubes' smoothing (η = 1.45, ShockTube::recommended_settings); else η = 1.2.
+  // 1D: the shock tubes' smoothing (η = 1.45, ShockTube::recommended_settings); else η = 1.2,
+  // unless the caller asks for another.
   if constexpr (std::is_same_v<D, Line>) settings.eta = 1.45;
+  if (eta > 0.0) settings.eta = eta;
   settings.min_dt_fraction = 1e-3;  // a collapsing step fails the run early
   const auto start = std::chrono::steady_clock::now();
   owner = std::make_unique<GasSolver<D, I>>(std::move(particles), std::vector{eos}, I{}, settings);
@@ -227,19 +232,26 @@ Outcome run_noh(bool held_ends = true) {
 }
 
 template <class D, class I>
-Outcome run_sedov(const hvsph::SedovBlast& sedov) {
+Outcome run_sedov(const hvsph::SedovBlast& sedov, double eta = 0.0, double bins_per_spacing = 2) {
   GasSolver<D, I>* solver = nullptr;
   std::unique_ptr<GasSolver<D, I>> owner;
   Outcome o =
-      run_checked<D, I>(sedov.template build<D>(), sedov.eos(), sedov.end_time, solver, owner);
+      run_checked<D, I>(sedov.template build<D>(), sedov.eos(), sedov.end_time, solver, owner, eta);
   if (o.faulted) return o;
   const hvsph::Particles<D>& p = solver->particles();
   std::vector<double> r, rho;
+  double kinetic = 0.0, total = 0.0, inner = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     r.push_back(p.x[i].norm());
     rho.push_back(p.rho[i]);
+    const double ek = 0.5 * p.m[i] * p.v[i].squaredNorm(), energy = ek + p.m[i] * p.e[i];
+    kinetic += ek;
+    total += energy;
+    if (r.back() < 0.5 * sedov.shock_radius()) inner += energy;
   }
-  const double width = 0.5 * sedov.spacing;
+  o.kinetic_share = kinetic / total;
+  o.inner_share = inner / total;
+  const double width = sedov.spacing / bins_per_spacing;
   const std::vector<double> profile =
       binned_median(r, rho, width, static_cast<int>(sedov.extent / width));
   std::size_t peak = 0;
@@ -361,6 +373,10 @@ TEST_CASE("noh planar 1D") {
                                      {3.96, 4.04, 0.198, 0.202, 2.4, 0.95, 1e-5});
   check_noh<Line, hvsph::Riemann2Sum>("noh-planar", "riemann2-sum",
                                       {3.96, 4.04, 0.198, 0.202, 3.1, 0.55, 4e-5});
+  check_noh<Line, hvsph::RiemannHllcSum>("noh-planar", "riemann-hllc-sum",
+                                         {3.96, 4.04, 0.198, 0.202, 2.4, 0.95, 1e-5});
+  check_noh<Line, hvsph::RiemannExactSum>("noh-planar", "riemann-exact-sum",
+                                          {3.96, 4.04, 0.198, 0.202, 2.4, 0.95, 1e-5});
 }
 //! ∫|ρ - ρ_exact| dx over 0.05 ≤ |x| ≤ 0.35 of planar Noh at t = 0.6 (mean of the two sides; a
 //! particle's volume m/ρ as its dx), the measure of Spheral's Noh regression references.
@@ -385,15 +401,23 @@ double noh_planar_l1(double spacing) {
 
 // Issue 18's goal at 100 particles per unit length (Δ = 0.01): ≤ 0.015, where Spheral's
 // regression references are 0.048 (GSPH) and 0.054 (SPH). Measured: riemann 0.511,
-// standard 0.113, riemann-sum 0.0148, riemann2-sum 0.0118 (0.0073 and 0.0058 at Δ = 0.005).
+// standard 0.113, riemann-sum 0.0148, riemann2-sum 0.0118 (0.0073 and 0.0058 at Δ = 0.005);
+// with riemann-sum's two-shock solver swapped: HLLC 0.0157 (Davis's impedances, 1.5 times the
+// Hugoniot's in the cold inflow: more dissipation), the exact solver 0.0143. Only the defaults
+// are held to the goal.
 TEST_CASE("noh planar 1D: the density error integral of issue 18's schemes") {
   one_thread();
   const double sum = noh_planar_l1<hvsph::RiemannSum>(0.01);
   const double reconstructed = noh_planar_l1<hvsph::Riemann2Sum>(0.01);
-  MESSAGE("∫|ρ - ρ_exact| over [0.05, 0.35], Δ = 0.01: riemann-sum " << sum << ", riemann2-sum "
-                                                                     << reconstructed);
+  const double hllc = noh_planar_l1<hvsph::RiemannHllcSum>(0.01);
+  const double exact = noh_planar_l1<hvsph::RiemannExactSum>(0.01);
+  MESSAGE("∫|ρ - ρ_exact| over [0.05, 0.35], Δ = 0.01: riemann-sum "
+          << sum << ", riemann2-sum " << reconstructed << ", riemann-hllc-sum " << hllc
+          << ", riemann-exact-sum " << exact);
   CHECK(sum <= 0.015);
   CHECK(reconstructed <= 0.015);
+  CHECK(exact <= sum);  // the reference solver is the least dissipative first-order one
+  CHECK(hllc >= sum);
 }
 
 TEST_CASE("noh cylindrical RZ") {
@@ -406,6 +430,11 @@ TEST_CASE("noh cylindrical RZ") {
   // Documented failure of issue 18's riemann-sum: the time step collapses at t = 0.44 (a ring
   // beside the axis; the compatible flux's hoop terms in RZ are open, docs/physics.md §7).
   check_noh<Axisymmetric, hvsph::RiemannSum>("noh-cyl", "riemann-sum", {}, collapsed_step);
+  // With HLLC in place of the two-shock solver it runs through, under-compressed at this
+  // resolution (at Δ = 0.02: ρ_post 16.29, r_s 0.2129, wall e 2.47; riemann-sum and the exact
+  // solver fail there too, a ring beside the axis heating without bound).
+  check_noh<Axisymmetric, hvsph::RiemannHllcSum>("noh-cyl", "riemann-hllc-sum",
+                                                 {13.4, 14.8, 0.22, 0.24, 5.5, 2.9, 0.02});
   // The free-ended slab (it failed, a ring on the axis jetting out of the end, before the RZ
   // pair mass was regularised near the axis).
   check_noh<Axisymmetric, hvsph::Standard<>>(
@@ -440,10 +469,16 @@ void check_sedov(const char* interaction, double shock_tolerance, double energy_
 //   standard-noheat  1800  FAILS: ρ < 0 at t = 0.075 (a hot ring jetting along the axis, v = 70)
 //   riemann          1800  FAILS at t = 0.024 in the cold gas ahead of the shock (ρ < 0, or since
 //                          the regularised RZ pair mass a non-finite v)
+//   riemann-sum      1800  FAILS at t = 0.060, the time step collapsing (a ring beside the axis);
+//                          riemann-hllc-sum the same at t = 0.036; riemann2-sum runs, with a
+//                          spurious density peak of 10.9 on the axis (not a Sedov profile)
 TEST_CASE("noh sedov RZ") {
   check_sedov<hvsph::Standard<>>("standard", 0.03, 4e-4);
   check_sedov<hvsph::StandardNoHeatFlux>("standard-noheat", 0.03, 1, negative_rho);
   check_sedov<hvsph::Riemann>("riemann", 0.03, 1, "non-finite");
+  // Issue 18's gas scheme: a ring beside the axis heats without bound (e = 5.8e5 at t = 0.060)
+  // and the time step collapses; the compatible flux's RZ hoop terms are open (physics.md §7).
+  check_sedov<hvsph::RiemannSum>("riemann-sum", 0.03, 1, collapsed_step);
 }
 
 TEST_CASE("noh sedov: set-ups name bad parameters") {
@@ -497,6 +532,19 @@ TEST_CASE("noh sedov: set-ups name bad parameters") {
         doctest::Approx(static_cast<double>(sedov.blast_energy + total_mass * sedov.ambient_energy))
             .epsilon(1e-13));
   CHECK(hottest_r < sedov.spacing);  // one of the eight particles next to the origin
+  // SPH-EXA's Gaussian: the same sum, and never with the kernel deposit
+  sedov.gaussian_width = 0.1;
+  sedov.deposit_radius = 0.5;
+  CHECK(contains(what_of([&] { sedov.validate(); }),
+                 "SedovBlast: gaussian_width must be 0 with deposit_through_kernel"));
+  sedov.deposit_through_kernel = false;
+  const auto g = sedov.build<Space>();
+  long double gaussian_internal = 0.0L;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    gaussian_internal += static_cast<long double>(g.m[i]) * g.e[i];
+  CHECK(static_cast<double>(gaussian_internal) ==
+        doctest::Approx(static_cast<double>(sedov.blast_energy + total_mass * sedov.ambient_energy))
+            .epsilon(1e-13));
 }
 
 namespace {
@@ -563,10 +611,11 @@ TEST_CASE("noh sedov 3D: riemann-sum's shock radius within 3 % at Δ = 0.034 (me
     sedov.deposit_radius = kernel ? 2.4 * spacing : std::max(0.1, 1.25 * spacing);
     const Outcome o = run_sedov<Space, decltype(interaction)>(sedov);
     REQUIRE_MESSAGE(!o.faulted, o.fault);
-    MESSAGE(name << ", Δ = " << spacing << (kernel ? ", through the kernel" : "") << ": R "
-                 << o.shock << " (" << 100 * (o.shock / sedov.shock_radius() - 1) << " %), peak ρ "
-                 << o.peak_rho << " at r = " << o.peak_radius << ", " << o.particles
-                 << " particles, " << o.steps << " steps, " << o.wall_seconds << " s");
+    MESSAGE(std::string(name) << ", Δ = " << spacing << (kernel ? ", through the kernel" : "")
+                              << ": R " << o.shock << " ("
+                              << 100 * (o.shock / sedov.shock_radius() - 1) << " %), peak ρ "
+                              << o.peak_rho << " at r = " << o.peak_radius << ", " << o.particles
+                              << " particles, " << o.steps << " steps, " << o.wall_seconds << " s");
     return o.shock / sedov.shock_radius() - 1.0;
   };
   for (const double spacing : {0.08, 0.05}) {
@@ -577,4 +626,36 @@ TEST_CASE("noh sedov 3D: riemann-sum's shock radius within 3 % at Δ = 0.034 (me
   run("riemann-sum", hvsph::RiemannSum{}, 0.05, true);
   run("standard", hvsph::Standard<>{}, 0.034, false);
   CHECK(std::abs(run("riemann-sum", hvsph::RiemannSum{}, 0.034, false)) <= 0.03);
+}
+
+// SPH-EXA's 3D Sedov test on its own lattice (issue 18's row): 50³ particles on [-0.5, 0.5]³,
+// ρ0 = E = 1, γ = 5/3, e = 1e-8 + E exp(-|x|²/w²)/Σ, w = 0.1, t = 0.07 (R = 0.3966), η = 1.42
+// (about 95 neighbours within 2h on the lattice, as SPH-EXA's 100-neighbour target). Measured:
+// the density peak's position against R (bins of Δ/4), peak ρ / 4, the kinetic share of the
+// energy (Sedov 1959's solution: 0.283) and the share within R/2 (5.9 %). A measurement of
+// minutes, skipped in CI: run it with
+//   build/release/tests/test_stability_noh_sedov --no-skip -tc="*SPH-EXA*" -s
+TEST_CASE("noh sedov 3D on SPH-EXA's lattice (measurement)" * doctest::skip()) {
+  one_thread();
+  hvsph::SedovBlast sedov;
+  sedov.spacing = 0.02;
+  sedov.extent = 0.5;
+  sedov.end_time = 0.07;
+  sedov.ambient_energy = 1e-8;
+  sedov.gaussian_width = 0.1;
+  sedov.deposit_radius = 0.5;
+  const auto run = [&](const char* name, auto interaction) {
+    const Outcome o = run_sedov<Space, decltype(interaction)>(sedov, 1.42, 4);
+    REQUIRE_MESSAGE(!o.faulted, o.fault);
+    CHECK(o.min_rho > 0.0);
+    MESSAGE(std::string(name) << ": peak at r = " << o.peak_radius << " ("
+                              << 100 * (o.peak_radius / sedov.shock_radius() - 1)
+                              << " % of R), peak ρ / 4 = " << o.peak_rho / 4 << ", R (half-way) "
+                              << o.shock << ", kinetic share " << o.kinetic_share << ", within R/2 "
+                              << o.inner_share << ", ΔE " << o.energy_change << ", " << o.particles
+                              << " particles, " << o.steps << " steps, " << o.wall_seconds << " s");
+  };
+  run("riemann-sum", hvsph::RiemannSum{});
+  run("riemann2-sum", hvsph::Riemann2Sum{});
+  run("standard", hvsph::Standard<>{});
 }

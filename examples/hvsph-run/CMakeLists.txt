@@ -52,7 +52,7 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
     "late-output@output.times[0]: must be a time in (0, end_time 7.2"
     "uncompiled@interaction: the combination rz riemann-kc-nc mie-gruneisen is not compiled into hvsph-run, which has:|rz riemann-nc mie-gruneisen"
     "scheme-variant-twice@interaction.contact_pressure: the scheme riemann-nc sets it (leave it out, or name the scheme riemann)"
-    "scheme-unknown@interaction.scheme: must be one of standard, standard-no-heat-flux, riemann, riemann-kc, riemann2, riemann2-kc, riemann-nc, riemann-kc-nc, riemann2-nc, riemann-sum, riemann2-sum, riemann-hybrid-nc, riemann-hybrid-cd, got riemann-acoustic"
+    "scheme-unknown@interaction.scheme: must be one of standard, standard-no-heat-flux, riemann, riemann-kc, riemann2, riemann2-kc, riemann-nc, riemann-kc-nc, riemann2-nc, riemann-sum, riemann2-sum, riemann-hllc-sum, riemann-exact-sum, riemann-hybrid-nc, riemann-hybrid-cd, got riemann-acoustic"
     "viscosity-on-riemann@interaction.viscosity: only the standard scheme has it (scheme is riemann)"
     "tube-x0-outside@setup.x0: must be inside the domain (-12, 12), got 20"
     "syntax@syntax.json:4:13: JSON syntax error: parse error at line 4, column 13"

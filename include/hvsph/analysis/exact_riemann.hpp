@@ -26,6 +26,138 @@ struct GasState {
   double p;    //!< pressure
 };
 
+//! Newton's stopping criterion for p*: the relative change of one iteration.
+inline constexpr double exact_riemann_tolerance = 1e-12;
+
+//! The star region of a Riemann problem of two ideal gases: p*, U*, whether a vacuum opens
+//! (then p = 0 and u the midpoint of the vacuum), the Newton iterations taken and whether they
+//! converged to exact_riemann_tolerance.
+struct ExactStar {
+  double p = 0.0;
+  double u = 0.0;
+  bool vacuum = false;
+  int iterations = 0;
+  bool converged = false;
+};
+
+namespace detail {
+
+struct PressureFunctionValue {
+  double f;
+  double df;
+};
+
+//! Pressure function f_K(p) and its derivative for the gas state s.
+inline PressureFunctionValue pressure_function(double p, const GasState& s, double g, double a) {
+  if (p > s.p) {
+    // Toro (2009) eq. (4.8): A_K = 2/((g+1) rho_K), B_K = (g-1)/(g+1) p_K
+    const double A = 2.0 / ((g + 1.0) * s.rho);
+    const double B = (g - 1.0) / (g + 1.0) * s.p;
+    const double q = std::sqrt(A / (p + B));
+    // Toro (2009) eqs. (4.6)/(4.7), shock branch: f_K = (p - p_K) sqrt(A_K/(p + B_K))
+    const double f = (p - s.p) * q;
+    // Toro (2009) eq. (4.37), shock branch: f'_K = sqrt(A_K/(B_K+p)) [1 - (p-p_K)/(2(B_K+p))]
+    const double df = q * (1.0 - 0.5 * (p - s.p) / (B + p));
+    return {f, df};
+  }
+  const double ratio = p / s.p;
+  // Toro (2009) eqs. (4.6)/(4.7), rarefaction branch:
+  // f_K = 2 a_K/(g-1) [(p/p_K)^((g-1)/(2g)) - 1]
+  const double f = 2.0 * a / (g - 1.0) * (std::pow(ratio, (g - 1.0) / (2.0 * g)) - 1.0);
+  // Toro (2009) eq. (4.37), rarefaction branch: f'_K = (p/p_K)^(-(g+1)/(2g)) / (rho_K a_K)
+  const double df = std::pow(ratio, -(g + 1.0) / (2.0 * g)) / (s.rho * a);
+  return {f, df};
+}
+
+//! Initial guess for p_star, Toro (2009) §4.3.2 (adaptive choice as in Toro's routine GUESSP,
+//! also §9.5.1): PVRS when the pressure ratio is small and the PVRS value lies between the data,
+//! two-rarefaction when it lies below, two-shock otherwise. With gamma_l != gamma_r the
+//! two-rarefaction formula has no closed form; the mean gamma is used (it only seeds Newton's
+//! method).
+inline double initial_guess(const GasState& left, const GasState& right, double gamma_l,
+                            double gamma_r, double a_l, double a_r) {
+  const double du = right.u - left.u;
+  const double p_min = std::min(left.p, right.p);
+  const double p_max = std::max(left.p, right.p);
+  // Toro (2009) eq. (4.47): p_PV = 1/2 (pL+pR) - 1/8 (uR-uL)(rhoL+rhoR)(aL+aR)
+  const double p_pv = 0.5 * (left.p + right.p) - 0.125 * du * (left.rho + right.rho) * (a_l + a_r);
+  const double tiny = std::numeric_limits<double>::min();
+  if (p_max / p_min <= 2.0 && p_pv >= p_min && p_pv <= p_max) return p_pv;
+  if (p_pv < p_min) {
+    const double g = 0.5 * (gamma_l + gamma_r);
+    const double z = (g - 1.0) / (2.0 * g);
+    // Toro (2009) eq. (4.46): p_TR = [(aL + aR - (g-1)/2 (uR-uL)) /
+    //                                 (aL/pL^z + aR/pR^z)]^(1/z), z = (g-1)/(2g)
+    const double num = a_l + a_r - 0.5 * (g - 1.0) * du;
+    const double den = a_l / std::pow(left.p, z) + a_r / std::pow(right.p, z);
+    const double p_tr = std::pow(std::max(num, 0.0) / den, 1.0 / z);
+    return std::max(p_tr, tiny);
+  }
+  // Toro (2009) eq. (4.48): two-shock guess
+  // p_TS = (gL pL + gR pR - (uR-uL)) / (gL + gR), g_K = sqrt(A_K/(p0 + B_K)), p0 = max(0, p_PV)
+  const double p0 = std::max(0.0, p_pv);
+  const auto gk = [p0](const GasState& s, double g) {
+    const double A = 2.0 / ((g + 1.0) * s.rho);
+    const double B = (g - 1.0) / (g + 1.0) * s.p;
+    return std::sqrt(A / (p0 + B));
+  };
+  const double gl = gk(left, gamma_l);
+  const double gr = gk(right, gamma_r);
+  const double p_ts = (gl * left.p + gr * right.p - du) / (gl + gr);
+  return std::max(p_ts, tiny);
+}
+
+}  // namespace detail
+
+//! p* and U* of two ideal gases (Toro 2009 §4.3), unchecked: ρ > 0, p > 0 and γ > 1 are the
+//! caller's (ExactRiemann checks them; a pair's contact solver passes particle states).
+inline ExactStar exact_star_state(const GasState& left, const GasState& right, double gamma_l,
+                                  double gamma_r, int max_iterations = 200) {
+  const double a_l = std::sqrt(gamma_l * left.p / left.rho);
+  const double a_r = std::sqrt(gamma_r * right.p / right.rho);
+  const double du = right.u - left.u;
+  ExactStar star;
+  // Toro (2009) eq. (4.40), pressure positivity condition, per-side gamma:
+  // (du)_crit = 2 aL/(gL-1) + 2 aR/(gR-1) > uR - uL; otherwise a vacuum forms (§4.6)
+  const double du_crit = 2.0 * a_l / (gamma_l - 1.0) + 2.0 * a_r / (gamma_r - 1.0);
+  if (du_crit <= du) {
+    star.vacuum = true;
+    star.converged = true;
+    // Toro (2009) §4.6.3: the vacuum lies between S*L = uL + 2 aL/(gL-1), S*R = uR - 2 aR/(gR-1)
+    const double s_star_l = left.u + 2.0 * a_l / (gamma_l - 1.0);
+    const double s_star_r = right.u - 2.0 * a_r / (gamma_r - 1.0);
+    star.u = 0.5 * (s_star_l + s_star_r);
+    return star;
+  }
+  // Toro (2009) §4.3.2: Newton-Raphson iteration on f(p) = fL + fR + du = 0, eq. (4.5)
+  double p = detail::initial_guess(left, right, gamma_l, gamma_r, a_l, a_r);
+  for (int k = 1; k <= max_iterations; ++k) {
+    const auto fl = detail::pressure_function(p, left, gamma_l, a_l);
+    const auto fr = detail::pressure_function(p, right, gamma_r, a_r);
+    // Toro (2009) eq. (4.44): p_k = p_{k-1} - f(p_{k-1}) / f'(p_{k-1})
+    double p_new = p - (fl.f + fr.f + du) / (fl.df + fr.df);
+    if (!std::isfinite(p_new)) break;
+    // f is increasing and concave, so an overshoot below zero means the root lies in (0, p):
+    // restart from a much smaller pressure, from where Newton converges monotonically from
+    // below (Toro clamps to a small TOL instead).
+    if (p_new <= 0.0) p_new = 1e-2 * p;
+    // Toro (2009) eq. (4.45): CHA = |p_k - p_{k-1}| / (1/2 (p_k + p_{k-1})) < TOL
+    const double cha = std::abs(p_new - p) / (0.5 * (p_new + p));
+    p = p_new;
+    star.iterations = k;
+    if (cha < exact_riemann_tolerance) {
+      star.converged = true;
+      break;
+    }
+  }
+  star.p = p;
+  const auto fl = detail::pressure_function(p, left, gamma_l, a_l);
+  const auto fr = detail::pressure_function(p, right, gamma_r, a_r);
+  // Toro (2009) eq. (4.9): u* = 1/2 (uL + uR) + 1/2 [fR(p*) - fL(p*)]
+  star.u = 0.5 * (left.u + right.u) + 0.5 * (fr.f - fl.f);
+  return star;
+}
+
 //! Exact solution of a Riemann problem of two ideal gases.
 //!
 //! The left gas (x < x0 at t = 0) has ratio of specific heats gamma_left,
@@ -116,7 +248,7 @@ class ExactRiemann {
   //! Number of Newton iterations used for p_star (0 with a vacuum).
   int iterations() const { return iterations_; }
 
-  static constexpr double tolerance = 1e-12;  //!< relative change in p_star
+  static constexpr double tolerance = exact_riemann_tolerance;
   static constexpr int max_iterations = 200;
 
  private:
@@ -151,127 +283,26 @@ class ExactRiemann {
     if (!(v > 1.0)) fail(name, "> 1", v);
   }
 
-  // ---- pressure functions ----------------------------------------------
-  struct FValue {
-    double f;
-    double df;
-  };
-
-  //! Pressure function f_K(p) and its derivative for the gas state s.
-  static FValue pressure_function(double p, const GasState& s, double g, double a) {
-    if (p > s.p) {
-      // Toro (2009) eq. (4.8): A_K = 2/((g+1) rho_K), B_K = (g-1)/(g+1) p_K
-      const double A = 2.0 / ((g + 1.0) * s.rho);
-      const double B = (g - 1.0) / (g + 1.0) * s.p;
-      const double q = std::sqrt(A / (p + B));
-      // Toro (2009) eqs. (4.6)/(4.7), shock branch: f_K = (p - p_K) sqrt(A_K/(p + B_K))
-      const double f = (p - s.p) * q;
-      // Toro (2009) eq. (4.37), shock branch: f'_K = sqrt(A_K/(B_K+p)) [1 - (p-p_K)/(2(B_K+p))]
-      const double df = q * (1.0 - 0.5 * (p - s.p) / (B + p));
-      return {f, df};
-    }
-    const double ratio = p / s.p;
-    // Toro (2009) eqs. (4.6)/(4.7), rarefaction branch:
-    // f_K = 2 a_K/(g-1) [(p/p_K)^((g-1)/(2g)) - 1]
-    const double f = 2.0 * a / (g - 1.0) * (std::pow(ratio, (g - 1.0) / (2.0 * g)) - 1.0);
-    // Toro (2009) eq. (4.37), rarefaction branch: f'_K = (p/p_K)^(-(g+1)/(2g)) / (rho_K a_K)
-    const double df = std::pow(ratio, -(g + 1.0) / (2.0 * g)) / (s.rho * a);
-    return {f, df};
-  }
-
-  //! Initial guess for p_star, Toro (2009) §4.3.2 (adaptive choice as in
-  //! Toro's routine GUESSP, also §9.5.1): PVRS when the pressure ratio is
-  //! small and the PVRS value lies between the data, two-rarefaction when it
-  //! lies below, two-shock otherwise. With gamma_left != gamma_right the
-  //! two-rarefaction formula has no closed form; the mean gamma is used (it
-  //! only seeds Newton's method).
-  double initial_guess() const {
-    const double du = right_.u - left_.u;
-    const double p_min = std::min(left_.p, right_.p);
-    const double p_max = std::max(left_.p, right_.p);
-    // Toro (2009) eq. (4.47): p_PV = 1/2 (pL+pR) - 1/8 (uR-uL)(rhoL+rhoR)(aL+aR)
-    const double p_pv =
-        0.5 * (left_.p + right_.p) - 0.125 * du * (left_.rho + right_.rho) * (a_l_ + a_r_);
-    const double tiny = std::numeric_limits<double>::min();
-    if (p_max / p_min <= 2.0 && p_pv >= p_min && p_pv <= p_max) return p_pv;
-    if (p_pv < p_min) {
-      const double g = 0.5 * (gamma_l_ + gamma_r_);
-      const double z = (g - 1.0) / (2.0 * g);
-      // Toro (2009) eq. (4.46): p_TR = [(aL + aR - (g-1)/2 (uR-uL)) /
-      //                                 (aL/pL^z + aR/pR^z)]^(1/z), z = (g-1)/(2g)
-      const double num = a_l_ + a_r_ - 0.5 * (g - 1.0) * du;
-      const double den = a_l_ / std::pow(left_.p, z) + a_r_ / std::pow(right_.p, z);
-      const double p_tr = std::pow(std::max(num, 0.0) / den, 1.0 / z);
-      return std::max(p_tr, tiny);
-    }
-    // Toro (2009) eq. (4.48): two-shock guess
-    // p_TS = (gL pL + gR pR - (uR-uL)) / (gL + gR), g_K = sqrt(A_K/(p0 + B_K)), p0 = max(0, p_PV)
-    const double p0 = std::max(0.0, p_pv);
-    const auto gk = [p0](const GasState& s, double g) {
-      const double A = 2.0 / ((g + 1.0) * s.rho);
-      const double B = (g - 1.0) / (g + 1.0) * s.p;
-      return std::sqrt(A / (p0 + B));
-    };
-    const double gl = gk(left_, gamma_l_);
-    const double gr = gk(right_, gamma_r_);
-    const double p_ts = (gl * left_.p + gr * right_.p - du) / (gl + gr);
-    return std::max(p_ts, tiny);
-  }
-
   void solve() {
     a_l_ = std::sqrt(gamma_l_ * left_.p / left_.rho);
     a_r_ = std::sqrt(gamma_r_ * right_.p / right_.rho);
-    const double du = right_.u - left_.u;
-
-    // Toro (2009) eq. (4.40), pressure positivity condition, per-side gamma:
-    // (du)_crit = 2 aL/(gL-1) + 2 aR/(gR-1) > uR - uL; otherwise a vacuum forms (§4.6)
-    const double du_crit = 2.0 * a_l_ / (gamma_l_ - 1.0) + 2.0 * a_r_ / (gamma_r_ - 1.0);
-    if (du_crit <= du) {
+    const ExactStar star = exact_star_state(left_, right_, gamma_l_, gamma_r_, max_iterations);
+    u_star_ = star.u;
+    iterations_ = star.iterations;
+    if (star.vacuum) {
       vacuum_ = true;
       // Toro (2009) §4.6.3: front speeds of the rarefactions into vacuum,
-      // S*L = uL + 2 aL/(gL-1), S*R = uR - 2 aR/(gR-1)
+      // S*L = uL + 2 aL/(gL-1), S*R = uR - 2 aR/(gR-1); heads S_HL = uL - aL, S_HR = uR + aR
       const double s_star_l = left_.u + 2.0 * a_l_ / (gamma_l_ - 1.0);
       const double s_star_r = right_.u - 2.0 * a_r_ / (gamma_r_ - 1.0);
-      p_star_ = 0.0;
-      rho_star_l_ = 0.0;
-      rho_star_r_ = 0.0;
-      u_star_ = 0.5 * (s_star_l + s_star_r);
-      // Toro (2009) §4.6.3: heads S_HL = uL - aL, S_HR = uR + aR
       waves_ = Waves{left_.u - a_l_, s_star_l, u_star_, s_star_r, right_.u + a_r_};
       return;
     }
-
-    // Toro (2009) §4.3.2: Newton-Raphson iteration on f(p) = fL + fR + du = 0, eq. (4.5)
-    double p = initial_guess();
-    bool converged = false;
-    for (int k = 1; k <= max_iterations; ++k) {
-      const FValue fl = pressure_function(p, left_, gamma_l_, a_l_);
-      const FValue fr = pressure_function(p, right_, gamma_r_, a_r_);
-      // Toro (2009) eq. (4.44): p_k = p_{k-1} - f(p_{k-1}) / f'(p_{k-1})
-      double p_new = p - (fl.f + fr.f + du) / (fl.df + fr.df);
-      if (!std::isfinite(p_new)) break;
-      // f is increasing and concave, so an overshoot below zero means the root lies in
-      // (0, p): restart from a much smaller pressure, from where Newton converges
-      // monotonically from below (Toro clamps to a small TOL instead).
-      if (p_new <= 0.0) p_new = 1e-2 * p;
-      // Toro (2009) eq. (4.45): CHA = |p_k - p_{k-1}| / (1/2 (p_k + p_{k-1})) < TOL
-      const double cha = std::abs(p_new - p) / (0.5 * (p_new + p));
-      p = p_new;
-      iterations_ = k;
-      if (cha < tolerance) {
-        converged = true;
-        break;
-      }
-    }
-    if (!converged) {
+    if (!star.converged) {
       throw std::runtime_error("ExactRiemann: Newton iteration for p_star did not converge in " +
                                std::to_string(max_iterations) + " iterations");
     }
-    p_star_ = p;
-    const FValue fl = pressure_function(p, left_, gamma_l_, a_l_);
-    const FValue fr = pressure_function(p, right_, gamma_r_, a_r_);
-    // Toro (2009) eq. (4.9): u* = 1/2 (uL + uR) + 1/2 [fR(p*) - fL(p*)]
-    u_star_ = 0.5 * (left_.u + right_.u) + 0.5 * (fr.f - fl.f);
+    p_star_ = star.p;
 
     waves_.contact = u_star_;
     // ---- left wave ----

@@ -56,6 +56,14 @@ constexpr bool needs_shock_slope() {
   else
     return false;
 }
+//! Whether interaction I's contact solver reads the materials' ratio of specific heats γ.
+template <class I>
+constexpr bool needs_gamma() {
+  if constexpr (requires { I::needs_gamma; })
+    return I::needs_gamma;
+  else
+    return false;
+}
 }  // namespace detail
 
 //! What a geometry with source terms accumulates over a particle's pairs (nothing otherwise).
@@ -144,6 +152,12 @@ class RateEvaluator {
     sound_speed_.resize(n);
     inverse_density_.resize(n);
     if constexpr (detail::needs_shock_slope<I>()) shock_slope_.resize(n);
+    if constexpr (detail::needs_gamma<I>()) {
+      static_assert(
+          requires(const E& m) { double{m.gamma}; },
+          "RateEvaluator: this contact solver needs ideal gases (an EOS with gamma)");
+      gamma_.resize(n);
+    }
     HVSPH_PARALLEL_FOR
     for (std::size_t i = 0; i < n; ++i) {
       const E& material = materials[p.material[i]];
@@ -152,6 +166,7 @@ class RateEvaluator {
       sound_speed_[i] = s.sound_speed;
       inverse_density_[i] = 1.0 / p.rho[i];
       if constexpr (detail::needs_shock_slope<I>()) shock_slope_[i] = material.shock_slope();
+      if constexpr (detail::needs_gamma<I>()) gamma_[i] = material.gamma;
     }
     if constexpr (I::needs_gradients) compute_gradients();
     rates_.resize(n);
@@ -236,7 +251,8 @@ class RateEvaluator {
   std::size_t memory_bytes() const {
     const auto bytes = [](const auto& v) { return detail::capacity_bytes(v); };
     std::size_t total = bytes(rates_.drho) + bytes(rates_.dv) + bytes(rates_.de);
-    total += bytes(density_sum_) + bytes(shepard_sum_) + bytes(summed_) + bytes(shock_slope_);
+    total += bytes(density_sum_) + bytes(shepard_sum_) + bytes(summed_) + bytes(shock_slope_) +
+             bytes(gamma_);
     total += bytes(pressure_) + bytes(sound_speed_) + bytes(signal_) + bytes(grad_p_) +
              bytes(strain_rate_) + bytes(inverse_density_) + bytes(inverse_h_) +
              bytes(gradient_scale_) + bytes(kernel_mass_) + bytes(pair_weight_);
@@ -341,6 +357,7 @@ class RateEvaluator {
     s.p = pressure_[i];
     s.c = sound_speed_[i];
     if constexpr (detail::needs_shock_slope<I>()) s.shock_slope = shock_slope_[i];
+    if constexpr (detail::needs_gamma<I>()) s.gamma = gamma_[i];
     if constexpr (I::needs_gradients) {
       s.grad_p = grad_p_[i];
       s.strain_rate = detail::unpack<D::dims>(strain_rate_[i]);
@@ -505,6 +522,7 @@ class RateEvaluator {
   std::vector<double> pressure_, sound_speed_, signal_;
   std::vector<double> inverse_density_;             //!< 1/ρ of each particle
   std::vector<double> shock_slope_;                 //!< two-shock solvers: the EOS's A
+  std::vector<double> gamma_;                       //!< the exact gas solver: the gases' γ
   double lattice_sum_ = 1.0;                        //!< sums_density: S(η)
   std::vector<double> density_sum_, shepard_sum_;   //!< sums_density: the pass's sums
   std::vector<std::uint8_t> summed_;                //!< sums_density: ρ set by the sum

@@ -1,5 +1,9 @@
 #pragma once
+#include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "hvsph/analysis/exact_riemann.hpp"
 
 namespace hvsph {
 
@@ -10,14 +14,16 @@ struct ContactSolution {
 };
 
 //! One side of a pair's contact problem, velocities along the axis from left to right: U, p, the
-//! density and sound speed, and the slope A of the material's shock velocity over the particle
-//! velocity jump (EOS `shock_slope()`; read by the two-shock solver only).
+//! density and sound speed, the slope A of the material's shock velocity over the particle
+//! velocity jump (EOS `shock_slope()`; read by the two-shock solver only) and the ratio of
+//! specific heats (IdealGas::gamma; read by the exact gas solver only).
 struct ContactSide {
   double u;
   double p;
   double rho;
   double c;
   double shock_slope = 0.0;
+  double gamma = 0.0;
 };
 
 //! Acoustic (linearised) Riemann solution between a left state (U_l, p_l, Z_l) and a right state
@@ -47,6 +53,7 @@ inline ContactSolve acoustic_solve(const ContactSide& l, const ContactSide& r, d
 //! The seed's contact solver: acoustic impedances Z = ρc (seed eqs. 7-8).
 struct AcousticSolver {
   static constexpr bool needs_shock_slope = false;
+  static constexpr bool needs_gamma = false;
   static ContactSolve solve(const ContactSide& l, const ContactSide& r) {
     return acoustic_solve(l, r, l.rho * l.c, r.rho * r.c);
   }
@@ -61,6 +68,7 @@ struct AcousticSolver {
 //! (U* moving away from the side) the term still stiffens the side, which only adds dissipation.
 struct TwoShockSolver {
   static constexpr bool needs_shock_slope = true;
+  static constexpr bool needs_gamma = false;
   static constexpr int iterations = 2;  //!< after the first solve; a third changes p* < 1 %
   static ContactSolve solve(const ContactSide& l, const ContactSide& r) {
     const double half_jump = 0.5 * std::abs(r.u - l.u);  // |U* - U| of each side for U* = Ū
@@ -75,6 +83,43 @@ struct TwoShockSolver {
       z_r = r.rho * (r.c + r.shock_slope * std::abs(s.solution.u_star - r.u));
     }
     return s;
+  }
+};
+
+//! HLLC (Toro, Spruce & Speares 1994, Shock Waves 4, 25; Toro 2009, "Riemann Solvers and
+//! Numerical Methods for Fluid Dynamics", §10.4): the contact speed S* and the star pressure
+//! p* = p_L + ρ_L (S_L - u_L)(S* - u_L) of two waves S_L ≤ S_R bounding the fan, with Davis's
+//! direct estimates S_L = min(u_L - c_L, u_R - c_R), S_R = max(u_L + c_L, u_R + c_R) (Davis 1988,
+//! SIAM J Sci Stat Comput 9, 445; Toro 2009 §10.5.1). For any S_L < u_L and S_R > u_R these are
+//! the acoustic formulas with Z_L = ρ_L (u_L - S_L) ≥ ρ_L c_L and Z_R = ρ_R (S_R - u_R) ≥ ρ_R c_R,
+//! so the solve is the acoustic one with those impedances; in a cold gas hit at Δu they are
+//! ρ Δu, 1.5 times the Hugoniot's ρ (γ + 1)/2 Δu/2 of γ = 5/3: more dissipation, never less.
+struct HllcSolver {
+  static constexpr bool needs_shock_slope = false;
+  static constexpr bool needs_gamma = false;
+  static ContactSolve solve(const ContactSide& l, const ContactSide& r) {
+    const double s_l = std::min(l.u - l.c, r.u - r.c), s_r = std::max(l.u + l.c, r.u + r.c);
+    const double z_l = l.rho * (l.u - s_l), z_r = r.rho * (s_r - r.u);
+    if (!(z_l + z_r > 0.0)) return {{0.5 * (l.u + r.u), 0.5 * (l.p + r.p)}, 0.0};  // cold, at rest
+    return acoustic_solve(l, r, z_l, z_r);
+  }
+};
+
+//! The exact Riemann solution of two ideal gases (Toro 2009 ch. 4, exact_star_state), for
+//! reference: p* and U* of the star region, p* = 0 where a vacuum opens. The jump pressure is
+//! p*(U_l, U_r) - p*(Ū, Ū), what the velocity jump adds to the pressure that the two states give
+//! at rest: two iterative solves a pair. Reads each side's γ: ideal gases only.
+struct ExactGasSolver {
+  static constexpr bool needs_shock_slope = false;
+  static constexpr bool needs_gamma = true;
+  static ContactSolve solve(const ContactSide& l, const ContactSide& r) {
+    constexpr double tiny = std::numeric_limits<double>::min();  // p = 0 (e = 0) as a vacuum's edge
+    const GasState left{l.rho, l.u, std::max(l.p, tiny)}, right{r.rho, r.u, std::max(r.p, tiny)};
+    const ExactStar star = exact_star_state(left, right, l.gamma, r.gamma);
+    const double mean = 0.5 * (l.u + r.u);
+    const ExactStar still =
+        exact_star_state({l.rho, mean, left.p}, {r.rho, mean, right.p}, l.gamma, r.gamma);
+    return {{star.u, star.p}, star.p - still.p};
   }
 };
 

@@ -62,6 +62,11 @@ inline constexpr std::tuple named_interactions{
         "(gases)"},
     NamedInteraction<Riemann2Sum>{"riemann2-sum",
                                   "riemann-sum with limited linear reconstruction (gases)"},
+    NamedInteraction<RiemannHllcSum>{"riemann-hllc-sum",
+                                     "riemann-sum with the HLLC contact solver (gases)"},
+    NamedInteraction<RiemannExactSum>{
+        "riemann-exact-sum",
+        "riemann-sum with the exact Riemann solver of ideal gases (the solvers' reference)"},
     NamedInteraction<RiemannHybridNoCohesion>{
         "riemann-hybrid-nc",
         "riemann-sum with the hybrid density (continuity near surfaces) and p* >= min(p_i, p_j) "

@@ -25,6 +25,9 @@ struct PairState {
   //! The material's shock slope A (EOS shock_slope()), set only for interactions whose contact
   //! solver reads it (`I::needs_shock_slope`).
   double shock_slope = 0.0;
+  //! The material's γ (IdealGas::gamma), set only for interactions whose contact solver reads it
+  //! (`I::needs_gamma`: the exact gas solver).
+  double gamma = 0.0;
 };
 
 //! PairState plus the limited-reconstruction gradients that second-order interactions need.

@@ -54,7 +54,8 @@ struct NoContactCohesion {
 //! no artificial viscosity. `Reconstruction` chooses first order (the seed) or second order;
 //! `Continuity` the density update (interaction/density_update.hpp: the seed's eq. 11, a
 //! kinematic continuity, or a kernel sum); `ContactPressure` whether p* may pull; `Solver` the
-//! contact solver (interaction/contact_solver.hpp: the seed's acoustic one or two-shock);
+//! contact solver (interaction/contact_solver.hpp: the seed's acoustic one, two-shock, HLLC or
+//! the exact one of ideal gases);
 //! `Flux` the seed's eqs. (12)-(13) or the compatible flux (interaction/energy_flux.hpp).
 template <class Reconstruction = PiecewiseConstant, class Continuity = ContactContinuity,
           class ContactPressure = AcousticContactPressure, class Solver = AcousticSolver,
@@ -65,6 +66,7 @@ struct RiemannContact {
                 "density update only (MassContinuity, SummationDensity, HybridDensity)");
   static constexpr bool needs_gradients = Reconstruction::needs_gradients;
   static constexpr bool needs_shock_slope = Solver::needs_shock_slope;
+  static constexpr bool needs_gamma = Solver::needs_gamma;
   using DensityUpdate = Continuity;
   template <Dimension D>
   using State = typename Reconstruction::template State<D>;
@@ -85,8 +87,8 @@ struct RiemannContact {
       u_i += van_leer_limit(half_r * g.e_ij.dot(i.strain_rate * g.e_ij), du);
       u_j -= van_leer_limit(half_r * g.e_ij.dot(j.strain_rate * g.e_ij), du);
     }
-    return Solver::solve({u_i, p_i, i.rho, i.c, i.shock_slope},
-                         {u_j, p_j, j.rho, j.c, j.shock_slope});
+    return Solver::solve({u_i, p_i, i.rho, i.c, i.shock_slope, i.gamma},
+                         {u_j, p_j, j.rho, j.c, j.shock_slope, j.gamma});
   }
 
   //! Contact solution of the pair.
@@ -217,6 +219,13 @@ using RiemannSum = RiemannContact<PiecewiseConstant, SummationDensity, AcousticC
 //! `riemann2-sum`: RiemannSum with limited linear reconstruction.
 using Riemann2Sum = RiemannContact<LinearReconstruction, SummationDensity, AcousticContactPressure,
                                    TwoShockSolver, CompatibleEnergyFlux>;
+//! `riemann-hllc-sum`: RiemannSum with the HLLC contact solver (Davis's wave speeds).
+using RiemannHllcSum = RiemannContact<PiecewiseConstant, SummationDensity, AcousticContactPressure,
+                                      HllcSolver, CompatibleEnergyFlux>;
+//! `riemann-exact-sum`: RiemannSum with the exact Riemann solver of ideal gases, the reference
+//! for the approximate solvers (ideal gases only).
+using RiemannExactSum = RiemannContact<PiecewiseConstant, SummationDensity, AcousticContactPressure,
+                                       ExactGasSolver, CompatibleEnergyFlux>;
 //! `riemann-hybrid-nc`, for solids with free surfaces (beyond the seed, issue 18): first order,
 //! the hybrid density (summed inside, continuity near surfaces and other materials), no contact
 //! cohesion, the two-shock contact solver and the compatible energy flux.

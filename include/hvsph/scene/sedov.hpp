@@ -46,6 +46,10 @@ struct SedovBlast {
   //! with the weights of the cubic B-spline W(|x|, deposit_radius/2), which reaches zero at
   //! deposit_radius, so the blast starts smooth on the scale of the kernel (issue 18, item 6).
   bool deposit_through_kernel = false;
+  //! > 0: E spread with the weights exp(-|x|²/w²), w = gaussian_width, over the particles within
+  //! deposit_radius (set it to ≥ 3w), the start of SPH-EXA's Sedov test (w = 0.1 on 50³ in
+  //! [-0.5, 0.5]³); the ambient energy is added, as with the kernel deposit.
+  double gaussian_width = 0.0;
 
   //! Throws std::invalid_argument naming the first bad parameter.
   void validate() const {
@@ -59,6 +63,10 @@ struct SedovBlast {
     detail::require_positive(where, "spacing", spacing);
     detail::require(std::isfinite(deposit_radius) && deposit_radius >= spacing, where,
                     "deposit_radius", ">= spacing " + detail::to_text(spacing), deposit_radius);
+    detail::require(std::isfinite(gaussian_width) && gaussian_width >= 0.0, where, "gaussian_width",
+                    ">= 0", gaussian_width);
+    detail::require(!(deposit_through_kernel && gaussian_width > 0.0), where, "gaussian_width",
+                    "0 with deposit_through_kernel", gaussian_width);
     // The shock must stay inside with room for the lattice's smoothing (4 spacings).
     const double reach = shock_radius() + 4.0 * spacing;
     detail::require(std::isfinite(extent) && extent > reach, where, "extent",
@@ -104,9 +112,13 @@ struct SedovBlast {
         }
       }
     }
-    // E over the mass within deposit_radius, with weight 1 or W(|x|, deposit_radius/2):
-    // e_i += E w_i / Σ_j m_j w_j, so that Σ m e = E exactly (plus the ambient gas's).
+    // E over the mass within deposit_radius, with weight 1, W(|x|, deposit_radius/2) or
+    // exp(-|x|²/w²): e_i += E w_i / Σ_j m_j w_j, so that Σ m e = E exactly (plus the ambient
+    // gas's).
+    const bool smooth = deposit_through_kernel || gaussian_width > 0.0;
     const auto weight = [&](const typename D::Vector& x) {
+      if (gaussian_width > 0.0)
+        return std::exp(-x.squaredNorm() / (gaussian_width * gaussian_width));
       return deposit_through_kernel
                  ? CubicBSpline::value<3>(x.norm() / (0.5 * deposit_radius), 0.5 * deposit_radius)
                  : 1.0;
@@ -124,8 +136,8 @@ struct SedovBlast {
                                   detail::to_text(deposit_radius));
     }
     for (const std::size_t i : hot) {
-      p.e[i] = deposit_through_kernel ? ambient_energy + blast_energy * weight(p.x[i]) / hot_mass
-                                      : blast_energy / hot_mass;
+      p.e[i] = smooth ? ambient_energy + blast_energy * weight(p.x[i]) / hot_mass
+                      : blast_energy / hot_mass;
     }
     return p;
   }

@@ -116,8 +116,9 @@ ShockTubeResult simulate_shock_tube(const ShockTube& tube, Interaction interacti
 
 //! The interactions the shock-tube examples and studies compile, by their names of
 //! hvsph/interaction/named.hpp.
-using ShockTubeInteractions = InteractionList<Standard<>, Riemann, RiemannKinematic, Riemann2,
-                                              Riemann2Kinematic, RiemannSum, Riemann2Sum>;
+using ShockTubeInteractions =
+    InteractionList<Standard<>, Riemann, RiemannKinematic, Riemann2, Riemann2Kinematic, RiemannSum,
+                    Riemann2Sum, RiemannHllcSum, RiemannExactSum>;
 
 //! A compiled interaction of the shock-tube runs under its run-time name (named.hpp): a name
 //! picks a type once; no switch in the hot loops.
