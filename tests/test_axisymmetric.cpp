@@ -38,6 +38,13 @@ hvsph::Particles<Axisymmetric> ring_lattice(int nz, int nr, VelocityField veloci
 template <class D, class I>
 using GasSolver = hvsph::Solver<D, hvsph::CubicBSpline, I, hvsph::IdealGas>;
 
+//! The compatible flux with the mass-weighted continuity (no sum): its dρ/dt is the rate whose
+//! reversible work the energy equation carries, ring by ring.
+using RiemannMass =
+    hvsph::RiemannContact<hvsph::PiecewiseConstant, hvsph::MassContinuity,
+                          hvsph::AcousticContactPressure, hvsph::TwoShockSolver,
+                          hvsph::CompatibleEnergyFlux>;
+
 //! Interior rings (away from the z ends and the outer radius, every row down to the axis) of a
 //! lattice with v = a x, where ∇·v = ∂v_z/∂z + ∂v_r/∂r + v_r/r = 3a: dρ/dt = -3aρ, with the
 //! lattice sums' discrete moment error (about 1 %), and de/dt = -(p/ρ) 3a.
@@ -65,10 +72,8 @@ void check_homologous_divergence(double a) {
   CHECK(at_axis > 5);
 }
 
-//! Rings on a jittered lattice with random velocities and energies: the semi-discrete rates
-//! conserve axial momentum Σ m dv_z/dt and total energy Σ m (v·dv/dt + de/dt) to round-off.
-template <class I>
-void check_rz_conservation() {
+//! Rings on a jittered lattice with random velocities and energies, down to the axis.
+hvsph::Particles<Axisymmetric> jittered_rings() {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   hvsph::Particles<Axisymmetric> p;
@@ -81,7 +86,14 @@ void check_rz_conservation() {
             rho, energy * (1.0 + 0.2 * u(rng)));
     }
   }
-  GasSolver<Axisymmetric, I> solver(std::move(p), {hvsph::IdealGas(1.4)});
+  return p;
+}
+
+//! The semi-discrete rates of jittered_rings conserve axial momentum Σ m dv_z/dt and total
+//! energy Σ m (v·dv/dt + de/dt) to round-off.
+template <class I>
+void check_rz_conservation() {
+  GasSolver<Axisymmetric, I> solver(jittered_rings(), {hvsph::IdealGas(1.4)});
   const auto& rates = solver.evaluate_rates();
   const auto& q = solver.particles();
   double momentum = 0.0, momentum_scale = 0.0, power = 0.0, power_scale = 0.0;
@@ -98,13 +110,33 @@ void check_rz_conservation() {
 }  // namespace
 
 TEST_CASE_TEMPLATE("RZ: the rates conserve axial momentum and total energy to round-off", I,
-                   hvsph::Standard<>, hvsph::Riemann, hvsph::Riemann2) {
+                   hvsph::Standard<>, hvsph::Riemann, hvsph::Riemann2, hvsph::RiemannSum,
+                   hvsph::Riemann2Sum, hvsph::RiemannHybridNoCohesion, RiemannMass) {
   check_rz_conservation<I>();
 }
 
 TEST_CASE_TEMPLATE("RZ: a homologous flow v = a x has dρ/dt = -3aρ, at the axis too", I,
-                   hvsph::Standard<>, hvsph::Riemann, hvsph::Riemann2) {
+                   hvsph::Standard<>, hvsph::Riemann, hvsph::Riemann2, RiemannMass) {
   check_homologous_divergence<I>(0.3);
+}
+
+// The compatible flux in RZ (docs/physics.md §7): each ring's energy rate is the reversible work
+// (p/ρ²) dρ/dt of its continuity, whose hoop part is the derivative of the ring density's sum,
+// plus the contact solver's dissipation, which is ≥ 0 ring by ring.
+TEST_CASE("RZ: the compatible flux's entropy production is >= 0 ring by ring") {
+  GasSolver<Axisymmetric, RiemannMass> solver(jittered_rings(), {hvsph::IdealGas(1.4)});
+  const auto& rates = solver.evaluate_rates();
+  const auto& p = solver.particles();
+  int dissipating = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double work = solver.pressure(i) / (p.rho[i] * p.rho[i]);
+    const double entropy = rates.de[i] - work * rates.drho[i];
+    const double scale = std::abs(rates.de[i]) + std::abs(work * rates.drho[i]);
+    CAPTURE(i);
+    CHECK(entropy >= -1e-12 * scale);
+    dissipating += entropy > 1e-6 * scale;
+  }
+  CHECK(dissipating > 20);  // not vacuous
 }
 
 TEST_CASE("RZ: a uniform gas at rest is in exact equilibrium down to the axis") {
@@ -160,4 +192,37 @@ TEST_CASE_TEMPLATE("RZ: mass exact, axial momentum and energy kept in a collisio
   CHECK(final.mass == doctest::Approx(initial.mass).epsilon(1e-14));
   CHECK(momentum_change <= 1e-3);
   CHECK(energy_change <= 1e-3);
+}
+
+// The compatible flux's hoop force is the variational one, which keeps energy and each ring's
+// entropy exact but balances the pair sums only to the lattice's discretisation error: at rest in
+// a uniform gas (p = ρ = 1, Δ = 0.1), the rings of the first row beside the axis are pushed out
+// at 1.95 p/(ρΔ), the second row at 0.026 p/(ρΔ), the rest at ≤ 0.004 p/(ρΔ) (the seed's flux:
+// exactly 0, above). Asserted as measured.
+TEST_CASE("RZ: the compatible flux at rest in a uniform gas: balanced but beside the axis") {
+  const auto rest = [](const Eigen::Vector2d&) { return Eigen::Vector2d::Zero().eval(); };
+  GasSolver<Axisymmetric, hvsph::RiemannSum> solver(ring_lattice(20, 12, rest),
+                                                    {hvsph::IdealGas(1.4)});
+  const auto& rates = solver.evaluate_rates();
+  const auto& p = solver.particles();
+  const double scale = 1.0 / (density * spacing);  // p/(ρΔ), p = 1
+  int rows[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.x[i][0] < 5 * spacing || p.x[i][0] > 15 * spacing || p.x[i][1] > 7 * spacing) continue;
+    CHECK(std::abs(rates.dv[i][0]) <= 1e-12 * scale);  // no axial force
+    CHECK(std::abs(rates.de[i]) <= 1e-12);             // no work at rest
+    const double radial = rates.dv[i][1] / scale;
+    if (p.x[i][1] < spacing) {
+      CHECK(radial == doctest::Approx(1.95).epsilon(0.02));
+      ++rows[0];
+    } else if (p.x[i][1] < 2 * spacing) {
+      CHECK(std::abs(radial) <= 0.03);
+      ++rows[1];
+    } else {
+      CHECK(std::abs(radial) <= 0.004);
+      ++rows[2];
+    }
+  }
+  CHECK(rows[0] >= 10);
+  CHECK(rows[2] >= 50);
 }

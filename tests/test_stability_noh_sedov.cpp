@@ -427,14 +427,15 @@ TEST_CASE("noh cylindrical RZ") {
                                                      {12.0, 13.2, 0.222, 0.242, 4.6, 3.1, 0.0165});
   // Documented failure: a ring in the cold inflow next to the held end goes to ρ < 0.
   check_noh<Axisymmetric, hvsph::Riemann>("noh-cyl", "riemann", {}, negative_rho);
-  // Documented failure of issue 18's riemann-sum: the time step collapses at t = 0.44 (a ring
-  // beside the axis; the compatible flux's hoop terms in RZ are open, docs/physics.md §7).
-  check_noh<Axisymmetric, hvsph::RiemannSum>("noh-cyl", "riemann-sum", {}, collapsed_step);
-  // With HLLC in place of the two-shock solver it runs through, under-compressed at this
-  // resolution (at Δ = 0.02: ρ_post 16.29, r_s 0.2129, wall e 2.47; riemann-sum and the exact
-  // solver fail there too, a ring beside the axis heating without bound).
+  // Issue 18's gas schemes, with the compatible flux's variational hoop terms (docs/physics.md
+  // §7): they run through, over-compressed at this resolution by the rings next to the axis. At
+  // Δ = 0.02 (not run here, 6-25 s): riemann-sum ρ 17.55, r_s 0.2088; riemann-hllc-sum 16.88,
+  // 0.2118; riemann2-sum 15.75 (-1.6 %), 0.2136. With the seed flux's hoop terms instead they
+  // failed, a ring beside the axis heating without bound.
+  check_noh<Axisymmetric, hvsph::RiemannSum>("noh-cyl", "riemann-sum",
+                                             {16.7, 18.1, 0.20, 0.22, 5.0, 2.3, 0.035});
   check_noh<Axisymmetric, hvsph::RiemannHllcSum>("noh-cyl", "riemann-hllc-sum",
-                                                 {13.4, 14.8, 0.22, 0.24, 5.5, 2.9, 0.02});
+                                                 {14.4, 15.8, 0.21, 0.23, 4.5, 2.6, 0.02});
   // The free-ended slab (it failed, a ring on the axis jetting out of the end, before the RZ
   // pair mass was regularised near the axis).
   check_noh<Axisymmetric, hvsph::Standard<>>(
@@ -469,16 +470,16 @@ void check_sedov(const char* interaction, double shock_tolerance, double energy_
 //   standard-noheat  1800  FAILS: ρ < 0 at t = 0.075 (a hot ring jetting along the axis, v = 70)
 //   riemann          1800  FAILS at t = 0.024 in the cold gas ahead of the shock (ρ < 0, or since
 //                          the regularised RZ pair mass a non-finite v)
-//   riemann-sum      1800  FAILS at t = 0.060, the time step collapsing (a ring beside the axis);
-//                          riemann-hllc-sum the same at t = 0.036; riemann2-sum runs, with a
-//                          spurious density peak of 10.9 on the axis (not a Sedov profile)
+//   riemann-sum      1800  0.4663 (+1.7 %)  3.00          5.8e-4   407   1.7
+//   riemann-hllc-sum 1800  0.4690 (+2.3 %)  2.90          5.4e-4   385   1.4  (not run here)
+//   (before the compatible flux's variational hoop terms both failed by t = 0.06, a ring beside
+//   the axis heating without bound; riemann2-sum ran with a spurious peak of 10.9 on the axis)
 TEST_CASE("noh sedov RZ") {
   check_sedov<hvsph::Standard<>>("standard", 0.03, 4e-4);
   check_sedov<hvsph::StandardNoHeatFlux>("standard-noheat", 0.03, 1, negative_rho);
   check_sedov<hvsph::Riemann>("riemann", 0.03, 1, "non-finite");
-  // Issue 18's gas scheme: a ring beside the axis heats without bound (e = 5.8e5 at t = 0.060)
-  // and the time step collapses; the compatible flux's RZ hoop terms are open (physics.md §7).
-  check_sedov<hvsph::RiemannSum>("riemann-sum", 0.03, 1, collapsed_step);
+  // Issue 18's goal, R within 3 % at Δ = 0.02 in RZ: riemann-sum +1.7 %.
+  check_sedov<hvsph::RiemannSum>("riemann-sum", 0.03, 8e-4);
 }
 
 TEST_CASE("noh sedov: set-ups name bad parameters") {

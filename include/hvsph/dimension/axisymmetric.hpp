@@ -98,6 +98,66 @@ struct Axisymmetric {
     rate.de -= s.v[radial] * hoop_force;
     rate.drho -= s.rho * s.v[radial] * inverse_radius(s.x[radial], h);
   }
+
+  // The hoop terms of the compatible energy flux (docs/physics.md §7, "RZ"): the momentum and
+  // energy equations derived from the Lagrangian L = Σ m_i (½ v_i² - e_i(ρ_i)) with the ring
+  // density ρ_i = Σ_j μ_j W(r_ij, h_i), μ_j = m_j/(2π r_j) (Price 2012, J Comput Phys 231, §2.4, in
+  // the meridian plane; García-Senz et al. 2009, MNRAS 392, 346, for the axisymmetric Lagrangian),
+  // so that total energy is exact and each ring's reversible work is (p_i/ρ_i²) dρ_i/dt of its own
+  // sum, with dμ_j/dt = -μ_j v_r,j/r_j:
+  //   dv_i/dt ⊃ Σ_j [μ_j (p_i/ρ_i²) W'(h_i) + m_j w_i (p_j/ρ_j²) W'(h_j)] e_ij
+  //             + r̂ w_i/r_i Σ_j m_j (p_j/ρ_j²) W(r_ij, h_j)           (w_i = 1/(2π r_i)),
+  //   dρ_i/dt = Σ_j μ_j (v_i - v_j)·∇_i W(h_i) - Σ_j μ_j (v_r/r)_j W(r_ij, h_i),
+  //   de_i/dt ⊃ (p_i/ρ_i²) dρ_i/dt,
+  // each sum over the neighbours, their mirror images and the ring itself; 1/r regularised as
+  // 1/max(r, h/4) in v_r/r and in the hoop force alike, which keeps the energy exact.
+
+  //! Per-ring sums of the compatible hoop terms.
+  struct CompatibleHoopSum {
+    double planar_excess = 0.0;  //!< Σ_j (μ_j - M_ij)(v_i - v_j)·∇_i W(h_i), M_ij the pair mass
+    double divergence = 0.0;     //!< Σ_j μ_j (v_r/r)_j W(r_ij, h_i), the ring's own term apart
+    double work = 0.0;           //!< Σ_j m_j (p_j/ρ_j²) W(r_ij, h_j), the ring's own term apart
+  };
+
+  //! v_r/r of a ring or of a mirror image at signed radius r (an image's is its source's), 1/r
+  //! regularised as 1/max(|r|, h/4).
+  static double radial_strain_rate(double v_r, double r, double h) {
+    return v_r / std::copysign(std::max(std::abs(r), 0.25 * h), r);
+  }
+
+  //! Adds the pair (i, j) to i's compatible hoop sums and returns what the pair adds to dv_i/dt
+  //! beyond the interaction's M_ij-weighted work terms: (μ_j - M_ij)(p_i/ρ_i²) W'(h_i) e_ij +
+  //! (m_j w_i - M_ij)(p_j/ρ_j²) W'(h_j) e_ij. work = p/ρ², μ_j and m_j j's planar and ring
+  //! masses, w_i = 1/(2π r_i), closing = (v_i - v_j)·e_ij, kernel_i and kernel_j W(r_ij) with
+  //! h_i and h_j.
+  static Vector add_to_compatible_hoop_sum(CompatibleHoopSum& sum, double work_i, double work_j,
+                                           double planar_mass_j, double ring_mass_j,
+                                           double pair_mass, double w_i, double dwdr_i,
+                                           double dwdr_j, double closing, const Vector& e_ij,
+                                           double kernel_i, double kernel_j,
+                                           double radial_strain_rate_j) {
+    sum.planar_excess += (planar_mass_j - pair_mass) * (-dwdr_i * closing);
+    sum.divergence += planar_mass_j * radial_strain_rate_j * kernel_i;
+    sum.work += ring_mass_j * work_j * kernel_j;
+    return ((planar_mass_j - pair_mass) * work_i * dwdr_i +
+            (ring_mass_j * w_i - pair_mass) * work_j * dwdr_j) *
+           e_ij;
+  }
+
+  //! The compatible hoop terms of ring i (mass m, planar mass s.mass, W(0, h) = kernel_0): the
+  //! hoop force, the reversible work of the pair sums' excess and of the hoop divergence, and the
+  //! divergence in dρ/dt (which a summed density drops).
+  template <class State, class Rate>
+  static void add_compatible_geometric_sources(const State& s, double m, double h, double kernel_0,
+                                               const CompatibleHoopSum& sum, Rate& rate) {
+    const double work = s.p * s.inverse_rho * s.inverse_rho;
+    const double strain = radial_strain_rate(s.v[radial], s.x[radial], h);
+    const double divergence = sum.divergence + s.mass * strain * kernel_0;
+    const double w = s.mass / m;  // 1/(2π r)
+    rate.dv[radial] += w * inverse_radius(s.x[radial], h) * (sum.work + m * work * kernel_0);
+    rate.de += work * (sum.planar_excess - divergence);
+    rate.drho -= divergence;
+  }
 };
 
 }  // namespace hvsph

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "hvsph/boundary/boundary.hpp"
@@ -29,13 +30,13 @@ template <class D>
 struct NoGeometricSum {};
 //! The ghosts of a solver without mirror boundaries: none, and no storage.
 struct NoGhosts {};
-template <class D>
+template <class D, bool Compatible>
 struct GeometricSumOf {
   using type = NoGeometricSum<D>;
 };
-template <class D>
-requires D::has_geometric_sources struct GeometricSumOf<D> {
-  using type = typename D::HoopSum;
+template <class D, bool Compatible>
+requires D::has_geometric_sources struct GeometricSumOf<D, Compatible> {
+  using type = std::conditional_t<Compatible, typename D::CompatibleHoopSum, typename D::HoopSum>;
 };
 //! Interaction I's density policy (I::DensityUpdate), or none of the flags for an interaction
 //! that declares none (interaction/density_update.hpp).
@@ -56,6 +57,14 @@ constexpr bool needs_shock_slope() {
   else
     return false;
 }
+//! Whether interaction I's energy flux is the compatible one (RZ: the variational hoop terms).
+template <class I>
+constexpr bool compatible_flux() {
+  if constexpr (requires { I::compatible_flux; })
+    return I::compatible_flux;
+  else
+    return false;
+}
 //! Whether interaction I's contact solver reads the materials' ratio of specific heats γ.
 template <class I>
 constexpr bool needs_gamma() {
@@ -66,9 +75,10 @@ constexpr bool needs_gamma() {
 }
 }  // namespace detail
 
-//! What a geometry with source terms accumulates over a particle's pairs (nothing otherwise).
-template <class D>
-using GeometricSum = typename detail::GeometricSumOf<D>::type;
+//! What a geometry with source terms accumulates over a particle's pairs (nothing otherwise):
+//! with the compatible energy flux, the sums of its variational hoop terms.
+template <class D, bool Compatible = false>
+using GeometricSum = typename detail::GeometricSumOf<D, Compatible>::type;
 
 //! The spatial operator f(y) of the semi-discrete SPH equations, usable on its own: for given
 //! particles and materials, h by the smoothing rule, the boundaries' ghosts, the neighbour
@@ -476,7 +486,7 @@ class RateEvaluator {
         PairRate<D> sum;
         double v_sig = a.c;
         PairGeometry<D> g;
-        [[maybe_unused]] GeometricSum<D> hoop;
+        [[maybe_unused]] GeometricSum<D, detail::compatible_flux<I>()> hoop;
         for (const std::uint32_t j : neighbours_of(search_, i, buffer)) {
           if (!geometry(i, j, g)) continue;
           State b = load(j);
@@ -484,7 +494,18 @@ class RateEvaluator {
           if constexpr (D::has_geometric_sources) {
             // RZ: the symmetric pair mass in the sums, and its excess over the planar mass
             b.mass = D::pair_mass(p.m[source_of(j)], pair_weight_[i], pair_weight_[j]);
-            D::add_to_hoop_sum(hoop, b.mass, planar_mass, b.rho, g.dwdr, g.e_ij);
+            if constexpr (detail::compatible_flux<I>()) {
+              const double h_j = search_smoothing()[j];
+              sum.dv += D::add_to_compatible_hoop_sum(
+                  hoop, a.p * a.inverse_rho * a.inverse_rho, b.p * b.inverse_rho * b.inverse_rho,
+                  planar_mass, p.m[source_of(j)], b.mass, a.mass / p.m[i], g.dwdr_i, g.dwdr_j,
+                  (a.v - b.v).dot(g.e_ij), g.e_ij,
+                  K::template value<D::dims>(g.r * inverse_h_[i], p.h[i]),
+                  K::template value<D::dims>(g.r * inverse_h_[j], h_j),
+                  D::radial_strain_rate(b.v[D::radial], b.x[D::radial], h_j));
+            } else {
+              D::add_to_hoop_sum(hoop, b.mass, planar_mass, b.rho, g.dwdr, g.e_ij);
+            }
           }
           const PairRate<D> r = interaction_.rate(a, b, g);
           if constexpr (D::has_geometric_sources) {
@@ -499,7 +520,12 @@ class RateEvaluator {
         }
         // Hoop terms of axisymmetric geometry (docs/physics.md §3); compiled out elsewhere.
         if constexpr (D::has_geometric_sources) {
-          D::add_geometric_sources(a, p.h[i], hoop, sum);
+          if constexpr (detail::compatible_flux<I>()) {
+            D::add_compatible_geometric_sources(a, p.m[i], p.h[i],
+                                                K::template value<D::dims>(0.0, p.h[i]), hoop, sum);
+          } else {
+            D::add_geometric_sources(a, p.h[i], hoop, sum);
+          }
         }
         rates_.drho[i] = sum.drho;
         rates_.dv[i] = sum.dv;

@@ -67,6 +67,7 @@ struct RiemannContact {
   static constexpr bool needs_gradients = Reconstruction::needs_gradients;
   static constexpr bool needs_shock_slope = Solver::needs_shock_slope;
   static constexpr bool needs_gamma = Solver::needs_gamma;
+  static constexpr bool compatible_flux = Flux::compatible;
   using DensityUpdate = Continuity;
   template <Dimension D>
   using State = typename Reconstruction::template State<D>;
