@@ -2,12 +2,13 @@
 // The density updates of issue 18 (interaction/density_update.hpp, evaluation/density_sum.hpp):
 // the lattice sum that the summation density divides by, a lattice at rest summed to exactly
 // its set-up density, the hybrid density's choice of the particles it sums (each material on its
-// own) and its floor, and a ball of gas expanding freely into vacuum, which the seed's
-// continuity takes below zero and the summation density carries to t = 1.2 (an acceptance run of
-// 2 s: labelled so that the sanitizer workflow, which runs the stress suites' summation-density
-// cases, does not run it again at ten times the cost).
+// own) and its floor, and a ball of gas (3D) and a cylinder (RZ) expanding freely into vacuum,
+// which the seed's continuity takes below zero and the summation density carries to t = 1.2
+// (acceptance runs of 2 s: labelled so that the sanitizer workflow, which runs the stress suites'
+// summation-density cases, does not run them again at ten times the cost).
 #include <doctest/doctest.h>
 
+#include <hvsph/dimension/axisymmetric.hpp>
 #include <hvsph/dimension/cartesian.hpp>
 #include <hvsph/eos/ideal_gas.hpp>
 #include <hvsph/eos/mie_gruneisen.hpp>
@@ -193,5 +194,49 @@ TEST_CASE(
         ball(), {hvsph::IdealGas(1.4)}, {}, settings);
     CHECK_THROWS_AS(solver.run_until(1.2), hvsph::SimulationFault);  // ρ ≤ 0 (docs/stability.md)
     MESSAGE("riemann: stopped at t = " << solver.time());
+  }
+}
+
+TEST_CASE("gas into vacuum: riemann-sum carries an RZ cylinder to t = 1.2; the seed's fails") {
+#ifdef _OPENMP
+  omp_set_num_threads(1);
+#endif
+  // A cylinder of diameter 1 and length 1 (ρ = 1, p = 1, γ = 1.4) in RZ at Δ = 0.05: 200 rings.
+  using hvsph::Axisymmetric;
+  const auto cylinder = [] {
+    hvsph::Particles<Axisymmetric> p;
+    const double dx = 0.05;
+    for (int k = -10; k < 10; ++k) {
+      for (int l = 0; l < 10; ++l) {
+        const Axisymmetric::Vector x{(k + 0.5) * dx, (l + 0.5) * dx};
+        p.add(x, Axisymmetric::Vector::Zero(), Axisymmetric::ring_mass(1.0, x[1], dx * dx), 1.0,
+              1.0 / 0.4);
+      }
+    }
+    return p;
+  };
+  hvsph::SolverSettings settings;
+  settings.min_dt_fraction = 1e-3;
+  {
+    hvsph::Solver<Axisymmetric, CubicBSpline, hvsph::RiemannSum, hvsph::IdealGas> solver(
+        cylinder(), {hvsph::IdealGas(1.4)}, {}, settings);
+    const hvsph::Budget<Axisymmetric> before = solver.budget();
+    double lowest = std::numeric_limits<double>::infinity();
+    solver.run_until(1.2, [&](const auto& s, const hvsph::TimeStepInfo&) {
+      for (const double rho : s.particles().rho) lowest = std::min(lowest, rho);
+    });
+    CHECK(solver.time() == 1.2);
+    CHECK(lowest > 0.0);
+    const double energy_change =
+        hvsph::relative_change(before.total_energy(), solver.budget().total_energy());
+    MESSAGE("riemann-sum RZ: t = 1.2 in " << solver.steps() << " steps, lowest ρ " << lowest
+                                          << ", ΔE " << energy_change);
+    CHECK(energy_change < 1e-4);
+  }
+  {
+    hvsph::Solver<Axisymmetric, CubicBSpline, hvsph::Riemann, hvsph::IdealGas> solver(
+        cylinder(), {hvsph::IdealGas(1.4)}, {}, settings);
+    CHECK_THROWS_AS(solver.run_until(1.2), hvsph::SimulationFault);
+    MESSAGE("riemann RZ: stopped at t = " << solver.time());
   }
 }
