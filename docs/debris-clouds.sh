@@ -25,23 +25,34 @@ for pair in riemann:riemann-nc riemann-kc:riemann-kc-nc riemann2:riemann2-nc \
   run "4-1289-rz-$dir" --case 4-1289 --interaction "$interaction"
   run "4-1291-rz-$dir" --case 4-1291 --interaction "$interaction"
 done
-run formation-rz-riemann --case formation --pictures
+# issue 18's riemann-hybrid-nc: the two shots and 4-1289's resolutions
+run 4-1289-rz-riemann-hybrid-nc --case 4-1289 --interaction riemann-hybrid-nc
+run 4-1291-rz-riemann-hybrid-nc --case 4-1291 --interaction riemann-hybrid-nc
+run 4-1289-rz-riemann-hybrid-nc-0.4 --case 4-1289 --spacing 0.4 --interaction riemann-hybrid-nc
+run 4-1289-rz-riemann-hybrid-nc-0.1 --case 4-1289 --spacing 0.1 --interaction riemann-hybrid-nc
+run 4-1289-3d-riemann-hybrid-nc-0.8 --case 4-1289 --geometry 3d --spacing 0.8 \
+  --interaction riemann-hybrid-nc
+run 4-1289-3d-riemann-hybrid-nc-0.4 --case 4-1289 --geometry 3d --spacing 0.4 \
+  --interaction riemann-hybrid-nc
+run 4-1289-3d-riemann-hybrid-nc-0.2 --case 4-1289 --geometry 3d --spacing 0.2 \
+  --interaction riemann-hybrid-nc  # 123 024 particles
+run formation-rz-riemann --case formation --pictures --interaction riemann-nc
 for k in 1 3 5 9; do
   cp "$out/formation-rz-riemann/cloud_000$k.png" "docs/images/debris-formation-$k.png"
   optipng -quiet -o1 "docs/images/debris-formation-$k.png"
 done
 rm -f "$out"/formation-rz-riemann/cloud_*.png
 for c in 4-1353 v3 v8 v10 sphere cylinder rod disk; do
-  run "$c-rz-riemann" --case "$c"
+  run "$c-rz-riemann" --case "$c" --interaction riemann-nc
 done
-run 4-1289-rz-riemann-0.4 --case 4-1289 --spacing 0.4
-run 4-1289-rz-riemann-0.1 --case 4-1289 --spacing 0.1
-run 4-1289-rz-riemann-0.8 --case 4-1289 --spacing 0.8
-run 4-1289-3d-riemann-0.8 --case 4-1289 --geometry 3d --spacing 0.8
-run 4-1289-3d-riemann-0.4 --case 4-1289 --geometry 3d --spacing 0.4
-run 4-1289-3d-riemann-0.2 --case 4-1289 --geometry 3d --spacing 0.2  # 123 024 particles
+run 4-1289-rz-riemann-0.4 --case 4-1289 --spacing 0.4 --interaction riemann-nc
+run 4-1289-rz-riemann-0.1 --case 4-1289 --spacing 0.1 --interaction riemann-nc
+run 4-1289-rz-riemann-0.8 --case 4-1289 --spacing 0.8 --interaction riemann-nc
+run 4-1289-3d-riemann-0.8 --case 4-1289 --geometry 3d --spacing 0.8 --interaction riemann-nc
+run 4-1289-3d-riemann-0.4 --case 4-1289 --geometry 3d --spacing 0.4 --interaction riemann-nc
+run 4-1289-3d-riemann-0.2 --case 4-1289 --geometry 3d --spacing 0.2 --interaction riemann-nc  # 123 024 particles
 # the leapfrog (one rate evaluation a step) against SSP-RK2
-run 4-1289-rz-riemann-leapfrog --case 4-1289 --integrator leapfrog
-run 4-1291-rz-riemann-leapfrog --case 4-1291 --integrator leapfrog
-run 4-1289-3d-riemann-leapfrog-0.4 --case 4-1289 --geometry 3d --spacing 0.4 --integrator leapfrog
-run 4-1289-3d-riemann-leapfrog-0.2 --case 4-1289 --geometry 3d --spacing 0.2 --integrator leapfrog
+run 4-1289-rz-riemann-leapfrog --case 4-1289 --integrator leapfrog --interaction riemann-nc
+run 4-1291-rz-riemann-leapfrog --case 4-1291 --integrator leapfrog --interaction riemann-nc
+run 4-1289-3d-riemann-leapfrog-0.4 --case 4-1289 --geometry 3d --spacing 0.4 --integrator leapfrog --interaction riemann-nc
+run 4-1289-3d-riemann-leapfrog-0.2 --case 4-1289 --geometry 3d --spacing 0.2 --integrator leapfrog --interaction riemann-nc

@@ -30,13 +30,13 @@ template <class D>
 struct NoGeometricSum {};
 //! The ghosts of a solver without mirror boundaries: none, and no storage.
 struct NoGhosts {};
-template <class D, bool Compatible>
+template <class D, bool Variational>
 struct GeometricSumOf {
   using type = NoGeometricSum<D>;
 };
-template <class D, bool Compatible>
-requires D::has_geometric_sources struct GeometricSumOf<D, Compatible> {
-  using type = std::conditional_t<Compatible, typename D::CompatibleHoopSum, typename D::HoopSum>;
+template <class D, bool Variational>
+requires D::has_geometric_sources struct GeometricSumOf<D, Variational> {
+  using type = std::conditional_t<Variational, typename D::CompatibleHoopSum, typename D::HoopSum>;
 };
 //! Interaction I's density policy (I::DensityUpdate), or none of the flags for an interaction
 //! that declares none (interaction/density_update.hpp).
@@ -57,11 +57,11 @@ constexpr bool needs_shock_slope() {
   else
     return false;
 }
-//! Whether interaction I's energy flux is the compatible one (RZ: the variational hoop terms).
+//! Whether interaction I asks for the variational hoop terms of the compatible flux in RZ.
 template <class I>
-constexpr bool compatible_flux() {
-  if constexpr (requires { I::compatible_flux; })
-    return I::compatible_flux;
+constexpr bool variational_hoop_terms() {
+  if constexpr (requires { I::variational_hoop_terms; })
+    return I::variational_hoop_terms;
   else
     return false;
 }
@@ -76,9 +76,9 @@ constexpr bool needs_gamma() {
 }  // namespace detail
 
 //! What a geometry with source terms accumulates over a particle's pairs (nothing otherwise):
-//! with the compatible energy flux, the sums of its variational hoop terms.
-template <class D, bool Compatible = false>
-using GeometricSum = typename detail::GeometricSumOf<D, Compatible>::type;
+//! for the variational hoop terms of the compatible flux, their sums.
+template <class D, bool Variational = false>
+using GeometricSum = typename detail::GeometricSumOf<D, Variational>::type;
 
 //! The spatial operator f(y) of the semi-discrete SPH equations, usable on its own: for given
 //! particles and materials, h by the smoothing rule, the boundaries' ghosts, the neighbour
@@ -486,7 +486,7 @@ class RateEvaluator {
         PairRate<D> sum;
         double v_sig = a.c;
         PairGeometry<D> g;
-        [[maybe_unused]] GeometricSum<D, detail::compatible_flux<I>()> hoop;
+        [[maybe_unused]] GeometricSum<D, detail::variational_hoop_terms<I>()> hoop;
         for (const std::uint32_t j : neighbours_of(search_, i, buffer)) {
           if (!geometry(i, j, g)) continue;
           State b = load(j);
@@ -494,7 +494,7 @@ class RateEvaluator {
           if constexpr (D::has_geometric_sources) {
             // RZ: the symmetric pair mass in the sums, and its excess over the planar mass
             b.mass = D::pair_mass(p.m[source_of(j)], pair_weight_[i], pair_weight_[j]);
-            if constexpr (detail::compatible_flux<I>()) {
+            if constexpr (detail::variational_hoop_terms<I>()) {
               const double h_j = search_smoothing()[j];
               sum.dv += D::add_to_compatible_hoop_sum(
                   hoop, a.p * a.inverse_rho * a.inverse_rho, b.p * b.inverse_rho * b.inverse_rho,
@@ -520,7 +520,7 @@ class RateEvaluator {
         }
         // Hoop terms of axisymmetric geometry (docs/physics.md §3); compiled out elsewhere.
         if constexpr (D::has_geometric_sources) {
-          if constexpr (detail::compatible_flux<I>()) {
+          if constexpr (detail::variational_hoop_terms<I>()) {
             D::add_compatible_geometric_sources(a, p.m[i], p.h[i],
                                                 K::template value<D::dims>(0.0, p.h[i]), hoop, sum);
           } else {

@@ -67,7 +67,13 @@ struct RiemannContact {
   static constexpr bool needs_gradients = Reconstruction::needs_gradients;
   static constexpr bool needs_shock_slope = Solver::needs_shock_slope;
   static constexpr bool needs_gamma = Solver::needs_gamma;
-  static constexpr bool compatible_flux = Flux::compatible;
+  //! RZ: the compatible flux's variational hoop terms (Axisymmetric::CompatibleHoopSum), which
+  //! keep each ring's entropy exact and cost the exact equilibrium at rest beside the axis (the
+  //! first row pushed out at 1.95 p/(ρΔ)). The gases need them: with the seed flux's hoop terms a
+  //! ring beside the axis heats without bound in Noh's and Sedov's problems. The hybrid density
+  //! (solids) keeps the seed flux's, whose equilibrium is exact down to the axis: with the
+  //! variational ones the debris clouds open an axial void one row wide (docs/validation.md).
+  static constexpr bool variational_hoop_terms = Flux::compatible && !Continuity::hybrid;
   using DensityUpdate = Continuity;
   template <Dimension D>
   using State = typename Reconstruction::template State<D>;
