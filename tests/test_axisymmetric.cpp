@@ -2,7 +2,9 @@
 // round-off; a uniform state is in exact equilibrium down to the axis, where mirror ghosts
 // complete the kernel sums; a homologous flow v = a x has ∇·v = 3a (the hoop term); a flow that
 // converges on the axis never carries a particle across it; over a collision of two gas
-// cylinders, mass is exact and axial momentum and total energy are kept.
+// cylinders, mass is exact and axial momentum and total energy are kept. The gases' compatible
+// flux (variational hoop terms, docs/physics.md §7): the same conservation, each ring's entropy
+// production >= 0, and its equilibrium at rest, balanced but beside the axis.
 #include <doctest/doctest.h>
 
 #include <hvsph/hvsph.hpp>
@@ -40,10 +42,9 @@ using GasSolver = hvsph::Solver<D, hvsph::CubicBSpline, I, hvsph::IdealGas>;
 
 //! The compatible flux with the mass-weighted continuity (no sum): its dρ/dt is the rate whose
 //! reversible work the energy equation carries, ring by ring.
-using RiemannMass =
-    hvsph::RiemannContact<hvsph::PiecewiseConstant, hvsph::MassContinuity,
-                          hvsph::AcousticContactPressure, hvsph::TwoShockSolver,
-                          hvsph::CompatibleEnergyFlux>;
+using RiemannMass = hvsph::RiemannContact<hvsph::PiecewiseConstant, hvsph::MassContinuity,
+                                          hvsph::AcousticContactPressure, hvsph::TwoShockSolver,
+                                          hvsph::CompatibleEnergyFlux>;
 
 //! Interior rings (away from the z ends and the outer radius, every row down to the axis) of a
 //! lattice with v = a x, where ∇·v = ∂v_z/∂z + ∂v_r/∂r + v_r/r = 3a: dρ/dt = -3aρ, with the

@@ -224,6 +224,16 @@ const std::vector<CaseSettings> case_settings{
 //   leblanc         riemann2-sum  100  0.0515   6.02e-4   0.378     1362   0.30
 //   strong-shock    riemann-sum   100  0.0428   3.15e-6   2.2e-17   1994   0.23
 //   strong-shock    riemann2-sum  100  0.0554   1.16e-5   2.6e-16   3264   0.53
+//   123             riemann-hllc-sum  0.0270 4.95e-6 1.7e-16 104  0.02 (leapfrog 3.41e-6)
+//   123             riemann-exact-sum 0.0258 4.66e-6 5.3e-16 104  0.05 (leapfrog 4.31e-6)
+//   blast-left      riemann-hllc-sum  0.0866 1.44e-7 1.15e-4 898  0.09
+//   blast-left      riemann-exact-sum 0.0863 1.59e-7 1.15e-4 962  0.33
+//   blast-collision riemann-hllc-sum  0.277  9.07e-6 6.44e-6 2005 0.23
+//   blast-collision riemann-exact-sum 0.250  8.93e-6 6.44e-6 2136 0.84
+//   leblanc         riemann-hllc-sum  0.0496 2.37e-4 0.382   1317 0.18 (leapfrog 9.35e-5)
+//   leblanc         riemann-exact-sum 0.0594 5.72e-5 0.386   1356 1.01 (leapfrog 1.87e-4)
+//   strong-shock    riemann-hllc-sum  0.0435 2.22e-6 6.6e-17 1904 0.20
+//   strong-shock    riemann-exact-sum 0.0422 3.64e-6 8.8e-17 2062 0.72
 // The L1 bounds are 1.25 × the worst of each case over the interactions that run through.
 constexpr const char* collapse = "time step collapsed below min_dt_fraction";
 const std::vector<Expectation> expectations{
@@ -275,6 +285,18 @@ const std::vector<Expectation> expectations{
     {"leblanc", "riemann2-sum", 0.299, nullptr, false, 7.53e-4},
     {"strong-shock", "riemann-sum", 1.12, nullptr},
     {"strong-shock", "riemann2-sum", 1.12, nullptr},
+    // riemann-sum with HLLC and with the exact ideal-gas solver in place of the two-shock one
+    // (table above); the ci workflow runs them, the sanitizer workflow leaves them out
+    {"123", "riemann-hllc-sum", 0.106, nullptr},
+    {"123", "riemann-exact-sum", 0.106, nullptr},
+    {"blast-left", "riemann-hllc-sum", 0.366, nullptr},
+    {"blast-left", "riemann-exact-sum", 0.366, nullptr},
+    {"blast-collision", "riemann-hllc-sum", 6.33, nullptr},
+    {"blast-collision", "riemann-exact-sum", 6.33, nullptr},
+    {"leblanc", "riemann-hllc-sum", 0.299, nullptr, false, 2.97e-4},
+    {"leblanc", "riemann-exact-sum", 0.299, nullptr, false, 2.34e-4},
+    {"strong-shock", "riemann-hllc-sum", 1.12, nullptr},
+    {"strong-shock", "riemann-exact-sum", 1.12, nullptr},
 };
 
 const CaseSettings& settings_of(const std::string& case_name) {
@@ -302,6 +324,12 @@ void check_case(const std::string& case_name,
   tube.particles = settings.particles;
   for (const hvsph::ShockTubeScheme& scheme : hvsph::shock_tube_schemes()) {
     const std::string name = scheme.name;
+    // Under the sanitizers (HVSPH_STRESS_SSP_RK2_ONLY) riemann-sum's solver variants are left to
+    // the ci workflow: test_pair tests their pair mathematics under the sanitizers.
+    if ((name == "riemann-hllc-sum" || name == "riemann-exact-sum") &&
+        std::getenv("HVSPH_STRESS_SSP_RK2_ONLY")) {
+      continue;
+    }
     CAPTURE(case_name);
     CAPTURE(name);
     const auto expected =
