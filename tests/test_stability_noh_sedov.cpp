@@ -324,7 +324,6 @@ void check_noh(const char* name, const char* interaction, const NohBounds& b,
 }
 
 const char* const negative_rho = "non-positive or non-finite rho";
-const char* const collapsed_step = "time step collapsed below min_dt_fraction";
 constexpr double not_resolved = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace

@@ -57,6 +57,7 @@ const Scheme& scheme_for(const Scene& s);
   X(hvsph::Axisymmetric, hvsph::Standard<>, hvsph::IdealGas, "rz", "ideal-gas")                 \
   X(hvsph::Axisymmetric, hvsph::StandardNoHeatFlux, hvsph::IdealGas, "rz", "ideal-gas")         \
   X(hvsph::Axisymmetric, hvsph::Riemann, hvsph::IdealGas, "rz", "ideal-gas")                    \
+  X(hvsph::Axisymmetric, hvsph::RiemannSum, hvsph::IdealGas, "rz", "ideal-gas")                 \
   X(hvsph::Axisymmetric, hvsph::Standard<>, hvsph::MieGruneisen, "rz", "mie-gruneisen")         \
   X(hvsph::Axisymmetric, hvsph::RiemannNoCohesion, hvsph::MieGruneisen, "rz", "mie-gruneisen")  \
   X(hvsph::Axisymmetric, hvsph::Riemann2NoCohesion, hvsph::MieGruneisen, "rz", "mie-gruneisen") \
