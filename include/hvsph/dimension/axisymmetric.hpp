@@ -99,7 +99,8 @@ struct Axisymmetric {
     rate.drho -= s.rho * s.v[radial] * inverse_radius(s.x[radial], h);
   }
 
-  // The hoop terms of the compatible energy flux (docs/physics.md §7, "RZ"): the momentum and
+  // The hoop terms of the gases' compatible energy flux (RiemannContact::variational_hoop_terms;
+  // docs/physics.md §7, "The compatible flux in RZ"): the momentum and
   // energy equations derived from the Lagrangian L = Σ m_i (½ v_i² - e_i(ρ_i)) with the ring
   // density ρ_i = Σ_j μ_j W(r_ij, h_i), μ_j = m_j/(2π r_j) (Price 2012, J Comput Phys 231, §2.4, in
   // the meridian plane; García-Senz et al. 2009, MNRAS 392, 346, for the axisymmetric Lagrangian),
