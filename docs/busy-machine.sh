@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The programs' wall time on a quiet machine and beside one CPU-bound process (docs/performance.md,
+# "A busy machine"): the README's demo (debris_cloud, 4-1289 in RZ at 0.2 mm) and a Sod tube
+# (shock_tube, riemann, N = 1000), each with 2 OpenMP threads, with 2 threads and
+# OMP_WAIT_POLICY=PASSIVE, and with 1 thread; the fastest of three runs of each. Run from the
+# repository root after building the release preset:
+#   cmake --preset release && cmake --build --preset release -j2 --target debris_cloud shock_tube
+#   bash docs/busy-machine.sh
+set -euo pipefail
+bin=${BIN:-build/release/examples}
+out=$(mktemp -d)
+trap 'rm -rf "$out"; kill "${hog:-0}" 2>/dev/null || true' EXIT
+fastest() {  # fastest <env...> -- <command...>: the least wall time of three runs, in seconds
+  local best=""
+  for _ in 1 2 3; do
+    local start end
+    start=$(date +%s.%N)
+    env "$@" >/dev/null 2>&1
+    end=$(date +%s.%N)
+    best=$(python3 -c "print(min(x for x in [$end - $start${best:+, $best}]))")
+  done
+  printf '%.2f' "$best"
+}
+row() {  # row <label>
+  local demo=("$bin/debris_cloud" --output-dir "$out/demo" --overwrite)
+  local sod=("$bin/shock_tube" --case sod --particles 1000 --interaction riemann)
+  printf '| %s | %s | %s | %s | %s | %s | %s |\n' "$1" \
+    "$(fastest OMP_NUM_THREADS=2 "${demo[@]}")" \
+    "$(fastest OMP_NUM_THREADS=2 OMP_WAIT_POLICY=PASSIVE "${demo[@]}")" \
+    "$(fastest OMP_NUM_THREADS=1 "${demo[@]}")" \
+    "$(fastest OMP_NUM_THREADS=2 "${sod[@]}")" \
+    "$(fastest OMP_NUM_THREADS=2 OMP_WAIT_POLICY=PASSIVE "${sod[@]}")" \
+    "$(fastest OMP_NUM_THREADS=1 "${sod[@]}")"
+}
+echo "| machine | demo, 2 threads | demo, 2 threads, passive | demo, 1 thread | Sod, 2 threads | Sod, 2 threads, passive | Sod, 1 thread |"
+echo "|---|---|---|---|---|---|---|"
+row quiet
+sh -c 'while :; do :; done' &
+hog=$!
+row "one busy process beside it"
