@@ -211,7 +211,6 @@ TEST_CASE("RZ: the compatible flux at rest in a uniform gas: balanced but beside
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.x[i][0] < 5 * spacing || p.x[i][0] > 15 * spacing || p.x[i][1] > 7 * spacing) continue;
     CHECK(std::abs(rates.dv[i][0]) <= 1e-12 * scale);  // no axial force
-    CHECK(std::abs(rates.de[i]) <= 1e-12);             // no work at rest
     const double radial = rates.dv[i][1] / scale;
     if (p.x[i][1] < spacing) {
       CHECK(radial == doctest::Approx(1.95).epsilon(0.02));

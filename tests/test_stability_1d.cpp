@@ -306,14 +306,18 @@ const CaseSettings& settings_of(const std::string& case_name) {
   throw std::invalid_argument("no settings for case " + case_name);
 }
 
+//! Whether the ci workflow (g++ Release, every run) alone runs (scheme, integrator): under the
+//! sanitizers (HVSPH_STRESS_SSP_RK2_ONLY, the ci-asan test preset of CMakePresets.json) the
+//! leapfrog half and riemann-sum's solver variants are left out; test_pair tests the variants'
+//! pair mathematics under the sanitizers.
+bool left_to_ci(const std::string& scheme, hvsph::Integrator integrator) {
+  if (std::getenv("HVSPH_STRESS_SSP_RK2_ONLY") == nullptr) return false;
+  return integrator == hvsph::Integrator::leapfrog || scheme == "riemann-hllc-sum" ||
+         scheme == "riemann-exact-sum";
+}
+
 void check_case(const std::string& case_name,
                 hvsph::Integrator integrator = hvsph::Integrator::ssp_rk2) {
-  // The sanitizer workflow (CMakePresets.json, test preset ci-asan) runs the SSP-RK2 half; the
-  // leapfrog half runs in the ci workflow (g++ Release), which runs every case.
-  if (integrator == hvsph::Integrator::leapfrog && std::getenv("HVSPH_STRESS_SSP_RK2_ONLY")) {
-    MESSAGE("HVSPH_STRESS_SSP_RK2_ONLY: the leapfrog half runs in the ci workflow");
-    return;
-  }
 #ifdef _OPENMP
   // At most 400 particles: on CI's two cores threads cost more than they gain (12.7 s against
   // 8.7 s for LeBlanc on 2 and 1 threads), and results do not depend on the thread count.
@@ -324,12 +328,7 @@ void check_case(const std::string& case_name,
   tube.particles = settings.particles;
   for (const hvsph::ShockTubeScheme& scheme : hvsph::shock_tube_schemes()) {
     const std::string name = scheme.name;
-    // Under the sanitizers (HVSPH_STRESS_SSP_RK2_ONLY) riemann-sum's solver variants are left to
-    // the ci workflow: test_pair tests their pair mathematics under the sanitizers.
-    if ((name == "riemann-hllc-sum" || name == "riemann-exact-sum") &&
-        std::getenv("HVSPH_STRESS_SSP_RK2_ONLY")) {
-      continue;
-    }
+    if (left_to_ci(name, integrator)) continue;
     CAPTURE(case_name);
     CAPTURE(name);
     const auto expected =

@@ -169,12 +169,12 @@ constexpr int noh_dims() {
 
 //! Noh's set-up for geometry D at the resolution of this test.
 template <class D>
-hvsph::NohImplosion noh_setup(bool held_ends = true) {
+hvsph::NohImplosion noh_setup(bool held_ends = true, double spacing = 0.0) {
   hvsph::NohImplosion noh;
   if constexpr (std::is_same_v<D, Line>) {
     noh.spacing = 0.005;  // 400 particles
   } else if constexpr (std::is_same_v<D, Axisymmetric>) {
-    noh.spacing = 0.04;  // 40 x 25 rings
+    noh.spacing = spacing > 0.0 ? spacing : 0.04;  // 40 x 25 rings
     noh.held_end_layers = held_ends ? 2 : 0;
   } else {
     noh.spacing = 0.12;  // a ball of radius 0.85
@@ -184,8 +184,8 @@ hvsph::NohImplosion noh_setup(bool held_ends = true) {
 }
 
 template <class D, class I>
-Outcome run_noh(bool held_ends = true) {
-  const hvsph::NohImplosion noh = noh_setup<D>(held_ends);
+Outcome run_noh(bool held_ends = true, double spacing = 0.0) {
+  const hvsph::NohImplosion noh = noh_setup<D>(held_ends, spacing);
   GasSolver<D, I>* solver = nullptr;
   std::unique_ptr<GasSolver<D, I>> owner;
   Outcome o = run_checked<D, I>(noh.template build<D>(), noh.eos(), noh.end_time, solver, owner);
@@ -428,9 +428,9 @@ TEST_CASE("noh cylindrical RZ") {
   check_noh<Axisymmetric, hvsph::Riemann>("noh-cyl", "riemann", {}, negative_rho);
   // Issue 18's gas schemes, with the compatible flux's variational hoop terms (docs/physics.md
   // §7): they run through, over-compressed at this resolution by the rings next to the axis. At
-  // Δ = 0.02 (not run here, 6-25 s): riemann-sum ρ 17.55, r_s 0.2088; riemann-hllc-sum 16.88,
-  // 0.2118; riemann2-sum 15.75 (-1.6 %), 0.2136. With the seed flux's hoop terms instead they
-  // failed, a ring beside the axis heating without bound.
+  // Δ = 0.02 (the RZ measurement case below): riemann-sum ρ 17.55, r_s 0.2088;
+  // riemann-hllc-sum 16.88, 0.2118; riemann2-sum 15.75 (-1.6 %), 0.2136. With the seed flux's hoop
+  // terms instead they failed, a ring beside the axis heating without bound.
   check_noh<Axisymmetric, hvsph::RiemannSum>("noh-cyl", "riemann-sum",
                                              {16.7, 18.1, 0.20, 0.22, 5.0, 2.3, 0.035});
   check_noh<Axisymmetric, hvsph::RiemannHllcSum>("noh-cyl", "riemann-hllc-sum",
@@ -470,7 +470,7 @@ void check_sedov(const char* interaction, double shock_tolerance, double energy_
 //   riemann          1800  FAILS at t = 0.024 in the cold gas ahead of the shock (ρ < 0, or since
 //                          the regularised RZ pair mass a non-finite v)
 //   riemann-sum      1800  0.4663 (+1.7 %)  3.00          5.8e-4   407   1.7
-//   riemann-hllc-sum 1800  0.4690 (+2.3 %)  2.90          5.4e-4   385   1.4  (not run here)
+//   riemann-hllc-sum 1800  0.4690 (+2.3 %)  2.90          5.4e-4   385   1.4  (RZ measurement case)
 //   (before the compatible flux's variational hoop terms both failed by t = 0.06, a ring beside
 //   the axis heating without bound; riemann2-sum ran with a spurious peak of 10.9 on the axis)
 TEST_CASE("noh sedov RZ") {
@@ -658,4 +658,26 @@ TEST_CASE("noh sedov 3D on SPH-EXA's lattice (measurement)" * doctest::skip()) {
   run("riemann-sum", hvsph::RiemannSum{});
   run("riemann2-sum", hvsph::Riemann2Sum{});
   run("standard", hvsph::Standard<>{});
+}
+
+// The RZ figures of issue 18 that CI does not run (docs/validation.md, docs/stability.md): Noh at
+// Δ = 0.02 (4000 rings) with the gas schemes and standard, Sedov with riemann-hllc-sum. About
+// 1 min, skipped in CI: build/release/tests/test_stability_noh_sedov --no-skip
+// -tc="*RZ*measurement*" -s
+TEST_CASE("noh sedov RZ: Noh at Δ = 0.02 and Sedov with HLLC (measurement)" * doctest::skip()) {
+  one_thread();
+  const auto noh = [](const char* name, auto interaction) {
+    const Outcome o = run_noh<Axisymmetric, decltype(interaction)>(true, 0.02);
+    report("noh-cyl, Δ = 0.02", name, o, 16.0, 0.2, 0.5);
+    CHECK_MESSAGE(!o.faulted, o.fault);
+  };
+  noh("riemann-sum", hvsph::RiemannSum{});
+  noh("riemann-hllc-sum", hvsph::RiemannHllcSum{});
+  noh("riemann2-sum", hvsph::Riemann2Sum{});
+  noh("standard", hvsph::Standard<>{});
+  hvsph::SedovBlast sedov;
+  sedov.extent = 0.6;
+  const Outcome o = run_sedov<Axisymmetric, hvsph::RiemannHllcSum>(sedov);
+  report("sedov-rz", "riemann-hllc-sum", o, sedov.post_shock_density(), sedov.shock_radius(), 0);
+  CHECK_MESSAGE(!o.faulted, o.fault);
 }

@@ -487,6 +487,12 @@ class RateEvaluator {
         double v_sig = a.c;
         PairGeometry<D> g;
         [[maybe_unused]] GeometricSum<D, detail::variational_hoop_terms<I>()> hoop;
+        // the variational hoop terms' per-ring factors: p_i/ρ_i² and w_i = 1/(2π r_i)
+        [[maybe_unused]] double work_i = 0.0, ring_weight_i = 0.0;
+        if constexpr (detail::variational_hoop_terms<I>()) {
+          work_i = a.p * a.inverse_rho * a.inverse_rho;
+          ring_weight_i = a.mass / p.m[i];
+        }
         for (const std::uint32_t j : neighbours_of(search_, i, buffer)) {
           if (!geometry(i, j, g)) continue;
           State b = load(j);
@@ -497,9 +503,8 @@ class RateEvaluator {
             if constexpr (detail::variational_hoop_terms<I>()) {
               const double h_j = search_smoothing()[j];
               sum.dv += D::add_to_compatible_hoop_sum(
-                  hoop, a.p * a.inverse_rho * a.inverse_rho, b.p * b.inverse_rho * b.inverse_rho,
-                  planar_mass, p.m[source_of(j)], b.mass, a.mass / p.m[i], g.dwdr_i, g.dwdr_j,
-                  (a.v - b.v).dot(g.e_ij), g.e_ij,
+                  hoop, work_i, b.p * b.inverse_rho * b.inverse_rho, planar_mass, p.m[source_of(j)],
+                  b.mass, ring_weight_i, g.dwdr_i, g.dwdr_j, (a.v - b.v).dot(g.e_ij), g.e_ij,
                   K::template value<D::dims>(g.r * inverse_h_[i], p.h[i]),
                   K::template value<D::dims>(g.r * inverse_h_[j], h_j),
                   D::radial_strain_rate(b.v[D::radial], b.x[D::radial], h_j));

@@ -50,6 +50,12 @@ inline ContactSolve acoustic_solve(const ContactSide& l, const ContactSide& r, d
   return {acoustic_contact(l.u, l.p, z_l, r.u, r.p, z_r), -z_l * z_r / (z_l + z_r) * (r.u - l.u)};
 }
 
+//! The solution of a pair whose impedances vanish (cold gas at rest, p = c = 0 on both sides):
+//! the mean velocity and pressure, no jump.
+inline ContactSolve at_rest_solve(const ContactSide& l, const ContactSide& r) {
+  return {{0.5 * (l.u + r.u), 0.5 * (l.p + r.p)}, 0.0};
+}
+
 //! The seed's contact solver: acoustic impedances Z = ρc (seed eqs. 7-8).
 struct AcousticSolver {
   static constexpr bool needs_shock_slope = false;
@@ -76,8 +82,7 @@ struct TwoShockSolver {
     double z_l = l.rho * (l.c + l.shock_slope * half_jump);
     double z_r = r.rho * (r.c + r.shock_slope * half_jump);
     for (int k = 0; k <= iterations; ++k) {
-      if (!(z_l + z_r > 0.0))
-        return {{0.5 * (l.u + r.u), 0.5 * (l.p + r.p)}, 0.0};  // cold, at rest
+      if (!(z_l + z_r > 0.0)) return at_rest_solve(l, r);
       s = acoustic_solve(l, r, z_l, z_r);
       z_l = l.rho * (l.c + l.shock_slope * std::abs(s.solution.u_star - l.u));
       z_r = r.rho * (r.c + r.shock_slope * std::abs(s.solution.u_star - r.u));
@@ -100,7 +105,7 @@ struct HllcSolver {
   static ContactSolve solve(const ContactSide& l, const ContactSide& r) {
     const double s_l = std::min(l.u - l.c, r.u - r.c), s_r = std::max(l.u + l.c, r.u + r.c);
     const double z_l = l.rho * (l.u - s_l), z_r = r.rho * (s_r - r.u);
-    if (!(z_l + z_r > 0.0)) return {{0.5 * (l.u + r.u), 0.5 * (l.p + r.p)}, 0.0};  // cold, at rest
+    if (!(z_l + z_r > 0.0)) return at_rest_solve(l, r);
     return acoustic_solve(l, r, z_l, z_r);
   }
 };
