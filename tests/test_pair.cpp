@@ -130,7 +130,8 @@ PairRates<I> rates_of(const I& interaction, const Particle& a, const Particle& b
 
 TEST_CASE_TEMPLATE("pair conserves momentum and total energy to round-off", I, Standard<>,
                    StandardNoDissipation, StandardNoHeatFlux, Riemann, Riemann2, RiemannSum,
-                   Riemann2Sum, RiemannHybridNoCohesion, hvsph::RiemannHybridCompression) {
+                   Riemann2Sum, hvsph::Riemann2SwitchedSum, RiemannHybridNoCohesion,
+                   hvsph::RiemannHybridCompression) {
   const I interaction{};
   int k = 0;
   for (const auto& [a, b] : sample_pairs()) {
@@ -338,6 +339,30 @@ TEST_CASE("Riemann2: a linear field with exact gradients reconstructs one midpoi
   CHECK(std::abs(f.p_star - (0.5 * (a.p + b.p) + 0.5 * (a.v - b.v))) <= 1e-14);
 }
 
+TEST_CASE("Inutsuka's switch: first order where 3 (U_i - U_j) > min(c), reconstructed below") {
+  // the linear field above: reconstruction removes the first-order dissipation exactly, so the
+  // two contact pressures tell which order the switch chose
+  Particle a{0.0, 0.5, 1.0, 1.0, 1.0, 2.0, 1.0, 0.1};
+  Particle b{0.08, 0.1, 1.0, 1.0, 1.0, 1.2, 1.0, 0.1};
+  a.grad_p = b.grad_p = (b.p - a.p) / (b.x - a.x);
+  a.grad_v = b.grad_v = (b.v - a.v) / (b.x - a.x);
+  const auto p_star = [&](const auto& interaction) {
+    using I = std::remove_cvref_t<decltype(interaction)>;
+    const StateOf<I> sa = state_of<I>(a), sb = state_of<I>(b);
+    return interaction.template contact<Line>(sa, sb, geometry(sa.x, a.h, sb.x, b.h)).p_star;
+  };
+  // closing at 0.4: 3 × 0.4 = 1.2 > min(c) = 1, so first order
+  CHECK(hvsph::strong_compression(a.v - b.v, a.c, b.c));
+  CHECK(p_star(hvsph::Riemann2SwitchedSum{}) == p_star(hvsph::RiemannSum{}));
+  CHECK(p_star(hvsph::Riemann2SwitchedSum{}) != p_star(hvsph::Riemann2Sum{}));
+  // a hotter pair (c = 1.5 on the slower side): 1.2 < 1.5, so reconstructed
+  a.c = b.c = 1.5;
+  CHECK_FALSE(hvsph::strong_compression(a.v - b.v, a.c, b.c));
+  CHECK(p_star(hvsph::Riemann2SwitchedSum{}) == p_star(hvsph::Riemann2Sum{}));
+  // receding pairs are never switched, however fast
+  CHECK_FALSE(hvsph::strong_compression(-10.0, 1.0, 1.0));
+}
+
 // ---------------------------------------------------------------------------------------------
 // van Leer limiter
 // ---------------------------------------------------------------------------------------------
@@ -503,7 +528,7 @@ TEST_CASE("PairState: a state whose 1/ρ was not set makes the rates NaN, not si
 // ---------------------------------------------------------------------------------------------
 
 TEST_CASE_TEMPLATE("compatible flux: each particle's entropy production per pair is >= 0", I,
-                   RiemannSum, Riemann2Sum, RiemannHybridNoCohesion,
+                   RiemannSum, Riemann2Sum, hvsph::Riemann2SwitchedSum, RiemannHybridNoCohesion,
                    hvsph::RiemannHybridCompression, hvsph::RiemannHllcSum, hvsph::RiemannExactSum) {
   // T ds_i/dt = de_i/dt - (p_i/ρ_i²) dρ_i/dt with the mass-weighted continuity of i's own kernel,
   // dρ_i/dt = -m_j W'(r, h_i)(U_i - U_j) (docs/physics.md §7): what the pair gives each side

@@ -234,6 +234,11 @@ const std::vector<CaseSettings> case_settings{
 //   leblanc         riemann-exact-sum 0.0594 5.72e-5 0.386   1356 1.01 (leapfrog 1.87e-4)
 //   strong-shock    riemann-hllc-sum  0.0435 2.22e-6 6.6e-17 1904 0.20
 //   strong-shock    riemann-exact-sum 0.0422 3.64e-6 8.8e-17 2062 0.72
+//   123             riemann2s-sum 0.0222 4.74e-6 3.7e-16 105  0.03
+//   blast-left      riemann2s-sum 0.115  2.30e-7 1.15e-4 962  0.15
+//   blast-collision riemann2s-sum 0.253  3.22e-6 6.44e-6 2138 0.38
+//   leblanc         riemann2s-sum 0.0514 4.91e-4 0.380   1373 0.30 (leapfrog 3.86e-4)
+//   strong-shock    riemann2s-sum 0.0441 1.06e-5 1.3e-16 2094 0.34
 // The L1 bounds are 1.25 × the worst of each case over the interactions that run through.
 constexpr const char* collapse = "time step collapsed below min_dt_fraction";
 const std::vector<Expectation> expectations{
@@ -297,6 +302,12 @@ const std::vector<Expectation> expectations{
     {"leblanc", "riemann-exact-sum", 0.299, nullptr, false, 2.34e-4},
     {"strong-shock", "riemann-hllc-sum", 1.12, nullptr},
     {"strong-shock", "riemann-exact-sum", 1.12, nullptr},
+    // riemann2-sum with Inutsuka's switch (table above); the ci workflow runs it
+    {"123", "riemann2s-sum", 0.106, nullptr},
+    {"blast-left", "riemann2s-sum", 0.366, nullptr},
+    {"blast-collision", "riemann2s-sum", 6.33, nullptr},
+    {"leblanc", "riemann2s-sum", 0.299, nullptr, false, 6.14e-4},
+    {"strong-shock", "riemann2s-sum", 1.12, nullptr},
 };
 
 const CaseSettings& settings_of(const std::string& case_name) {
@@ -308,12 +319,12 @@ const CaseSettings& settings_of(const std::string& case_name) {
 
 //! Whether the ci workflow (g++ Release, every run) alone runs (scheme, integrator): under the
 //! sanitizers (HVSPH_STRESS_SSP_RK2_ONLY, the ci-asan test preset of CMakePresets.json) the
-//! leapfrog half and riemann-sum's solver variants are left out; test_pair tests the variants'
-//! pair mathematics under the sanitizers.
+//! leapfrog half, riemann-sum's solver variants and riemann2s-sum are left out; test_pair tests
+//! the variants' pair mathematics under the sanitizers.
 bool left_to_ci(const std::string& scheme, hvsph::Integrator integrator) {
   if (std::getenv("HVSPH_STRESS_SSP_RK2_ONLY") == nullptr) return false;
   return integrator == hvsph::Integrator::leapfrog || scheme == "riemann-hllc-sum" ||
-         scheme == "riemann-exact-sum";
+         scheme == "riemann-exact-sum" || scheme == "riemann2s-sum";
 }
 
 void check_case(const std::string& case_name,

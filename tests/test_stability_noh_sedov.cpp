@@ -372,6 +372,9 @@ TEST_CASE("noh planar 1D") {
                                      {3.96, 4.04, 0.198, 0.202, 2.4, 0.95, 1e-5});
   check_noh<Line, hvsph::Riemann2Sum>("noh-planar", "riemann2-sum",
                                       {3.96, 4.04, 0.198, 0.202, 3.1, 0.55, 4e-5});
+  // Inutsuka's switch takes the wall's strong compression to first order: riemann-sum's heating
+  check_noh<Line, hvsph::Riemann2SwitchedSum>("noh-planar", "riemann2s-sum",
+                                              {3.96, 4.04, 0.198, 0.202, 2.4, 0.95, 4e-5});
   check_noh<Line, hvsph::RiemannHllcSum>("noh-planar", "riemann-hllc-sum",
                                          {3.96, 4.04, 0.198, 0.202, 2.4, 0.95, 1e-5});
   check_noh<Line, hvsph::RiemannExactSum>("noh-planar", "riemann-exact-sum",
@@ -408,13 +411,15 @@ TEST_CASE("noh planar 1D: the density error integral of issue 18's schemes") {
   one_thread();
   const double sum = noh_planar_l1<hvsph::RiemannSum>(0.01);
   const double reconstructed = noh_planar_l1<hvsph::Riemann2Sum>(0.01);
+  const double switched = noh_planar_l1<hvsph::Riemann2SwitchedSum>(0.01);
   const double hllc = noh_planar_l1<hvsph::RiemannHllcSum>(0.01);
   const double exact = noh_planar_l1<hvsph::RiemannExactSum>(0.01);
   MESSAGE("∫|ρ - ρ_exact| over [0.05, 0.35], Δ = 0.01: riemann-sum "
-          << sum << ", riemann2-sum " << reconstructed << ", riemann-hllc-sum " << hllc
-          << ", riemann-exact-sum " << exact);
+          << sum << ", riemann2-sum " << reconstructed << ", riemann2s-sum " << switched
+          << ", riemann-hllc-sum " << hllc << ", riemann-exact-sum " << exact);
   CHECK(sum <= 0.015);
   CHECK(reconstructed <= 0.015);
+  CHECK(switched <= 0.015);
   CHECK(exact <= sum);  // the reference solver is the least dissipative first-order one
   CHECK(hllc >= sum);
 }
@@ -657,6 +662,7 @@ TEST_CASE("noh sedov 3D on SPH-EXA's lattice (measurement)" * doctest::skip()) {
   };
   run("riemann-sum", hvsph::RiemannSum{});
   run("riemann2-sum", hvsph::Riemann2Sum{});
+  run("riemann2s-sum", hvsph::Riemann2SwitchedSum{});
   run("standard", hvsph::Standard<>{});
 }
 
@@ -674,6 +680,7 @@ TEST_CASE("noh sedov RZ: Noh at Δ = 0.02 and Sedov with HLLC (measurement)" * d
   noh("riemann-sum", hvsph::RiemannSum{});
   noh("riemann-hllc-sum", hvsph::RiemannHllcSum{});
   noh("riemann2-sum", hvsph::Riemann2Sum{});
+  noh("riemann2s-sum", hvsph::Riemann2SwitchedSum{});
   noh("standard", hvsph::Standard<>{});
   hvsph::SedovBlast sedov;
   sedov.extent = 0.6;

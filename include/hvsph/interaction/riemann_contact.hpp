@@ -12,6 +12,7 @@ namespace hvsph {
 //! First-order contact states: each side of the contact carries its particle's own values (seed).
 struct PiecewiseConstant {
   static constexpr bool needs_gradients = false;
+  static constexpr bool shock_switch = false;
   template <Dimension D>
   using State = PairState<D>;
 };
@@ -30,9 +31,24 @@ inline double van_leer_limit(double own, double centred) {
 //! and Murante et al. 2011, MNRAS 417, §2.3).
 struct LinearReconstruction {
   static constexpr bool needs_gradients = true;
+  static constexpr bool shock_switch = false;
   template <Dimension D>
   using State = PairStateWithGradients<D>;
 };
+
+//! LinearReconstruction with Inutsuka's switch (Inutsuka 2002, J Comput Phys 179, §3.3; the form
+//! of PySPH's GSPH, "I02" monotonicity): a pair that closes faster than a third of the slower
+//! sound speed, 3 (U_i - U_j) > min(c_i, c_j), is solved at first order, so a strong shock sees
+//! the first-order scheme's dissipation and smooth flow keeps second order.
+struct SwitchedLinearReconstruction : LinearReconstruction {
+  static constexpr bool shock_switch = true;
+};
+
+//! Whether Inutsuka's switch takes the pair to first order: closing speed U_i - U_j above a third
+//! of min(c_i, c_j) (SwitchedLinearReconstruction).
+inline bool strong_compression(double closing, double c_i, double c_j) {
+  return 3.0 * closing > std::min(c_i, c_j);
+}
 
 //! The seed's contact pressure p* as eq. (8) gives it. Between particles that move apart it falls
 //! below both particles' pressures, and below zero: a cohesion that no material state has.
@@ -87,12 +103,14 @@ struct RiemannContact {
     double u_i = axial_velocity(i, g), u_j = axial_velocity(j, g);
     double p_i = i.p, p_j = j.p;
     if constexpr (Reconstruction::needs_gradients) {
-      const double half_r = 0.5 * g.r;
-      const double dp = 0.5 * (p_j - p_i), du = 0.5 * (u_j - u_i);
-      p_i += van_leer_limit(half_r * i.grad_p.dot(g.e_ij), dp);
-      p_j -= van_leer_limit(half_r * j.grad_p.dot(g.e_ij), dp);
-      u_i += van_leer_limit(half_r * g.e_ij.dot(i.strain_rate * g.e_ij), du);
-      u_j -= van_leer_limit(half_r * g.e_ij.dot(j.strain_rate * g.e_ij), du);
+      if (!Reconstruction::shock_switch || !strong_compression(u_i - u_j, i.c, j.c)) {
+        const double half_r = 0.5 * g.r;
+        const double dp = 0.5 * (p_j - p_i), du = 0.5 * (u_j - u_i);
+        p_i += van_leer_limit(half_r * i.grad_p.dot(g.e_ij), dp);
+        p_j -= van_leer_limit(half_r * j.grad_p.dot(g.e_ij), dp);
+        u_i += van_leer_limit(half_r * g.e_ij.dot(i.strain_rate * g.e_ij), du);
+        u_j -= van_leer_limit(half_r * g.e_ij.dot(j.strain_rate * g.e_ij), du);
+      }
     }
     return Solver::solve({u_i, p_i, i.rho, i.c, i.shock_slope, i.gamma},
                          {u_j, p_j, j.rho, j.c, j.shock_slope, j.gamma});
@@ -226,6 +244,10 @@ using RiemannSum = RiemannContact<PiecewiseConstant, SummationDensity, AcousticC
 //! `riemann2-sum`: RiemannSum with limited linear reconstruction.
 using Riemann2Sum = RiemannContact<LinearReconstruction, SummationDensity, AcousticContactPressure,
                                    TwoShockSolver, CompatibleEnergyFlux>;
+//! `riemann2s-sum`: Riemann2Sum at first order where a pair closes fast (Inutsuka's switch).
+using Riemann2SwitchedSum =
+    RiemannContact<SwitchedLinearReconstruction, SummationDensity, AcousticContactPressure,
+                   TwoShockSolver, CompatibleEnergyFlux>;
 //! `riemann-hllc-sum`: RiemannSum with the HLLC contact solver (Davis's wave speeds).
 using RiemannHllcSum = RiemannContact<PiecewiseConstant, SummationDensity, AcousticContactPressure,
                                       HllcSolver, CompatibleEnergyFlux>;
