@@ -86,8 +86,8 @@ TEST_CASE("named: every name once, each with a description, and the dispatch fin
   CHECK(hvsph::joined_scheme_names() ==
         "standard, standard-no-heat-flux, riemann, riemann-kc, riemann2, riemann2-kc, "
         "riemann-nc, riemann-kc-nc, riemann2-nc, riemann-sum, riemann2-sum, riemann2s-sum, "
-        "riemann-hllc-sum, "
-        "riemann-exact-sum, riemann-hybrid-nc, riemann-hybrid-cd");
+        "riemann-hf-sum, riemann2-hf-sum, riemann-hllc-sum, riemann-exact-sum, riemann-hybrid-nc, "
+        "riemann-hybrid-cd");
 }
 
 TEST_CASE("named: the variants' names say what they are") {
@@ -103,6 +103,8 @@ TEST_CASE("named: the variants' names say what they are") {
   CHECK(std::string(interaction_name<hvsph::RiemannSum>()) == "riemann-sum");
   CHECK(std::string(interaction_name<hvsph::Riemann2Sum>()) == "riemann2-sum");
   CHECK(std::string(interaction_name<hvsph::Riemann2SwitchedSum>()) == "riemann2s-sum");
+  CHECK(std::string(interaction_name<hvsph::RiemannConductingSum>()) == "riemann-hf-sum");
+  CHECK(std::string(interaction_name<hvsph::Riemann2ConductingSum>()) == "riemann2-hf-sum");
   CHECK(std::string(interaction_name<hvsph::RiemannHllcSum>()) == "riemann-hllc-sum");
   CHECK(std::string(interaction_name<hvsph::RiemannExactSum>()) == "riemann-exact-sum");
   CHECK(std::string(interaction_name<hvsph::RiemannHybridNoCohesion>()) == "riemann-hybrid-nc");
@@ -127,8 +129,8 @@ TEST_CASE("named: every program's subset is drawn from the one table") {
   CHECK(names_of(hvsph::plate_impact_schemes()) == names_of_list<hvsph::PlateImpactInteractions>());
   CHECK(names_of(hvsph::shock_tube_schemes()) ==
         std::vector<std::string>{"standard", "riemann", "riemann-kc", "riemann2", "riemann2-kc",
-                                 "riemann-sum", "riemann2-sum", "riemann2s-sum", "riemann-hllc-sum",
-                                 "riemann-exact-sum"});
+                                 "riemann-sum", "riemann2-sum", "riemann2s-sum", "riemann-hf-sum",
+                                 "riemann2-hf-sum", "riemann-hllc-sum", "riemann-exact-sum"});
   CHECK(names_of(hvsph::plate_impact_schemes()) ==
         std::vector<std::string>{"standard", "riemann", "riemann-kc", "riemann2", "riemann-sum",
                                  "riemann-hybrid-nc", "riemann-hybrid-cd"});

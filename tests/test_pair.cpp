@@ -130,7 +130,8 @@ PairRates<I> rates_of(const I& interaction, const Particle& a, const Particle& b
 
 TEST_CASE_TEMPLATE("pair conserves momentum and total energy to round-off", I, Standard<>,
                    StandardNoDissipation, StandardNoHeatFlux, Riemann, Riemann2, RiemannSum,
-                   Riemann2Sum, hvsph::Riemann2SwitchedSum, RiemannHybridNoCohesion,
+                   Riemann2Sum, hvsph::Riemann2SwitchedSum, hvsph::RiemannConductingSum,
+                   hvsph::Riemann2ConductingSum, RiemannHybridNoCohesion,
                    hvsph::RiemannHybridCompression) {
   const I interaction{};
   int k = 0;
@@ -560,6 +561,31 @@ TEST_CASE_TEMPLATE("compatible flux: each particle's entropy production per pair
     }
   }
   CHECK(dissipating >= 3);  // not vacuous: the approaching pairs with a velocity jump dissipate
+}
+
+TEST_CASE("conducting flux: the heat flux of Price 2008 on top of riemann-sum's rates") {
+  // the pair's rates less riemann-sum's are Price's eq. 28 exactly: heat from the hotter particle
+  // to the colder, as m_i de_i + m_j de_j = 0, and nothing where the pressures are equal
+  const hvsph::RiemannConductingSum conducting{};
+  const hvsph::RiemannSum plain{};
+  for (auto [a, b] : sample_pairs()) {
+    const StateOf<hvsph::RiemannSum> sa = state_of<hvsph::RiemannSum>(a),
+                                     sb = state_of<hvsph::RiemannSum>(b);
+    const PairGeometry<Line> g = geometry(sa.x, a.h, sb.x, b.h);
+    const hvsph::PairRates<Line> hot = conducting.pair_rates(sa, sb, g);
+    const hvsph::PairRates<Line> cold = plain.pair_rates(sa, sb, g);
+    CHECK(hot.i.dv[0] == cold.i.dv[0]);  // momentum untouched
+    const double heat_i = a.m * (hot.i.de - cold.i.de), heat_j = b.m * (hot.j.de - cold.j.de);
+    CHECK(std::abs(heat_i + heat_j) <= 1e-14 * std::abs(heat_i));
+    const double v_sig = std::sqrt(std::abs(a.p - b.p) * 2.0 / (a.rho + b.rho));
+    const double expected = b.m * v_sig * (a.e - b.e) * 2.0 / (a.rho + b.rho) * g.dwdr;
+    CHECK(std::abs(hot.i.de - cold.i.de - expected) <= 1e-13 * std::abs(expected));
+    if (a.p != b.p) {
+      CHECK((heat_i < 0.0) == (a.e > b.e));  // the hotter one loses heat
+    } else {
+      CHECK(heat_i == 0.0);
+    }
+  }
 }
 
 TEST_CASE("TwoShockSolver: cold gas colliding at ±u gives the strong-shock state exactly") {

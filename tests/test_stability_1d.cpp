@@ -239,6 +239,16 @@ const std::vector<CaseSettings> case_settings{
 //   blast-collision riemann2s-sum 0.253  3.22e-6 6.44e-6 2138 0.38
 //   leblanc         riemann2s-sum 0.0514 4.91e-4 0.380   1373 0.30 (leapfrog 3.86e-4)
 //   strong-shock    riemann2s-sum 0.0441 1.06e-5 1.3e-16 2094 0.34
+//   123             riemann-hf-sum  0.0295 1.16e-5 1.6e-16 104  0.02
+//   123             riemann2-hf-sum 0.0207 4.73e-6 4.1e-17 104  0.03
+//   blast-left      riemann-hf-sum  0.120  1.78e-7 1.15e-4 841  0.09
+//   blast-left      riemann2-hf-sum 0.117  2.81e-7 1.15e-4 1174 0.18
+//   blast-collision riemann-hf-sum  0.358  9.03e-6 6.44e-6 2000 0.26
+//   blast-collision riemann2-hf-sum 0.286  8.01e-6 6.44e-6 2644 0.49
+//   leblanc         riemann-hf-sum  0.0413 5.29e-4 0.382   1458 0.23 (leapfrog 2.15e-4)
+//   leblanc         riemann2-hf-sum 0.0486 7.86e-4 0.379   1426 0.32 (leapfrog 5.55e-4)
+//   strong-shock    riemann-hf-sum  0.0545 2.72e-6 0       1838 0.21
+//   strong-shock    riemann2-hf-sum 0.0613 1.33e-5 2.2e-17 2660 0.43
 // The L1 bounds are 1.25 × the worst of each case over the interactions that run through.
 constexpr const char* collapse = "time step collapsed below min_dt_fraction";
 const std::vector<Expectation> expectations{
@@ -308,6 +318,17 @@ const std::vector<Expectation> expectations{
     {"blast-collision", "riemann2s-sum", 6.33, nullptr},
     {"leblanc", "riemann2s-sum", 0.299, nullptr, false, 6.14e-4},
     {"strong-shock", "riemann2s-sum", 1.12, nullptr},
+    // riemann-sum and riemann2-sum with Price's heat flux (table above); the ci workflow runs them
+    {"123", "riemann-hf-sum", 0.106, nullptr, false, 1.45e-5},
+    {"123", "riemann2-hf-sum", 0.106, nullptr},
+    {"blast-left", "riemann-hf-sum", 0.366, nullptr},
+    {"blast-left", "riemann2-hf-sum", 0.366, nullptr},
+    {"blast-collision", "riemann-hf-sum", 6.33, nullptr},
+    {"blast-collision", "riemann2-hf-sum", 6.33, nullptr},
+    {"leblanc", "riemann-hf-sum", 0.299, nullptr, false, 6.61e-4},
+    {"leblanc", "riemann2-hf-sum", 0.299, nullptr, false, 9.82e-4},
+    {"strong-shock", "riemann-hf-sum", 1.12, nullptr},
+    {"strong-shock", "riemann2-hf-sum", 1.12, nullptr},
 };
 
 const CaseSettings& settings_of(const std::string& case_name) {
@@ -319,12 +340,12 @@ const CaseSettings& settings_of(const std::string& case_name) {
 
 //! Whether the ci workflow (g++ Release, every run) alone runs (scheme, integrator): under the
 //! sanitizers (HVSPH_STRESS_SSP_RK2_ONLY, the ci-asan test preset of CMakePresets.json) the
-//! leapfrog half, riemann-sum's solver variants and riemann2s-sum are left out; test_pair tests
-//! the variants' pair mathematics under the sanitizers.
+//! leapfrog half, riemann-sum's solver variants, riemann2s-sum and the -hf-sum schemes are left
+//! out; test_pair tests the variants' pair mathematics under the sanitizers.
 bool left_to_ci(const std::string& scheme, hvsph::Integrator integrator) {
   if (std::getenv("HVSPH_STRESS_SSP_RK2_ONLY") == nullptr) return false;
   return integrator == hvsph::Integrator::leapfrog || scheme == "riemann-hllc-sum" ||
-         scheme == "riemann-exact-sum" || scheme == "riemann2s-sum";
+         scheme == "riemann-exact-sum" || scheme == "riemann2s-sum" || scheme.ends_with("-hf-sum");
 }
 
 void check_case(const std::string& case_name,

@@ -375,6 +375,11 @@ TEST_CASE("noh planar 1D") {
   // Inutsuka's switch takes the wall's strong compression to first order: riemann-sum's heating
   check_noh<Line, hvsph::Riemann2SwitchedSum>("noh-planar", "riemann2s-sum",
                                               {3.96, 4.04, 0.198, 0.202, 2.4, 0.95, 4e-5});
+  // Price's heat flux takes the wall heating down (wall ρ 3.52 and 3.93, e 0.572 and 0.510)
+  check_noh<Line, hvsph::RiemannConductingSum>("noh-planar", "riemann-hf-sum",
+                                               {3.96, 4.04, 0.198, 0.202, 3.3, 0.62, 1e-5});
+  check_noh<Line, hvsph::Riemann2ConductingSum>("noh-planar", "riemann2-hf-sum",
+                                                {3.96, 4.04, 0.198, 0.202, 3.7, 0.55, 4e-5});
   check_noh<Line, hvsph::RiemannHllcSum>("noh-planar", "riemann-hllc-sum",
                                          {3.96, 4.04, 0.198, 0.202, 2.4, 0.95, 1e-5});
   check_noh<Line, hvsph::RiemannExactSum>("noh-planar", "riemann-exact-sum",
@@ -405,21 +410,27 @@ double noh_planar_l1(double spacing) {
 // regression references are 0.048 (GSPH) and 0.054 (SPH). Measured: riemann 0.511,
 // standard 0.113, riemann-sum 0.0148, riemann2-sum 0.0118 (0.0073 and 0.0058 at Δ = 0.005);
 // with riemann-sum's two-shock solver swapped: HLLC 0.0157 (Davis's impedances, 1.5 times the
-// Hugoniot's in the cold inflow: more dissipation), the exact solver 0.0143. Only the defaults
-// are held to the goal.
+// Hugoniot's in the cold inflow: more dissipation), the exact solver 0.0143; Inutsuka's switch
+// (riemann2s-sum) 0.0143; Price's heat flux 0.0165 (riemann-hf-sum: the shock smeared further)
+// and 0.0098 (riemann2-hf-sum: the wall heating gone). HLLC and riemann-hf-sum, which miss it,
+// are not held to the goal.
 TEST_CASE("noh planar 1D: the density error integral of issue 18's schemes") {
   one_thread();
   const double sum = noh_planar_l1<hvsph::RiemannSum>(0.01);
   const double reconstructed = noh_planar_l1<hvsph::Riemann2Sum>(0.01);
   const double switched = noh_planar_l1<hvsph::Riemann2SwitchedSum>(0.01);
+  const double conducting = noh_planar_l1<hvsph::RiemannConductingSum>(0.01);
+  const double conducting2 = noh_planar_l1<hvsph::Riemann2ConductingSum>(0.01);
   const double hllc = noh_planar_l1<hvsph::RiemannHllcSum>(0.01);
   const double exact = noh_planar_l1<hvsph::RiemannExactSum>(0.01);
   MESSAGE("∫|ρ - ρ_exact| over [0.05, 0.35], Δ = 0.01: riemann-sum "
           << sum << ", riemann2-sum " << reconstructed << ", riemann2s-sum " << switched
+          << ", riemann-hf-sum " << conducting << ", riemann2-hf-sum " << conducting2
           << ", riemann-hllc-sum " << hllc << ", riemann-exact-sum " << exact);
   CHECK(sum <= 0.015);
   CHECK(reconstructed <= 0.015);
   CHECK(switched <= 0.015);
+  CHECK(conducting2 <= 0.015);
   CHECK(exact <= sum);  // the reference solver is the least dissipative first-order one
   CHECK(hllc >= sum);
 }

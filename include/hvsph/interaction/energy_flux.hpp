@@ -12,6 +12,7 @@ namespace hvsph {
 struct SeedEnergyFlux {
   static constexpr bool compatible = false;
   static constexpr bool dissipates_in_expansion = true;
+  static constexpr bool conducts = false;
 };
 
 //! The compatible flux (beyond the seed): the contact pressure split as p* = p̄_Z + p_d, p̄_Z the
@@ -30,6 +31,7 @@ struct SeedEnergyFlux {
 struct CompatibleEnergyFlux {
   static constexpr bool compatible = true;
   static constexpr bool dissipates_in_expansion = true;
+  static constexpr bool conducts = false;
 };
 
 //! The compatible flux with p_d = 0 for pairs that move apart: dissipation in compression only,
@@ -40,6 +42,19 @@ struct CompatibleEnergyFlux {
 struct CompatibleCompressionFlux {
   static constexpr bool compatible = true;
   static constexpr bool dissipates_in_expansion = false;
+  static constexpr bool conducts = false;
+};
+
+//! The compatible flux with Price's artificial conductivity added (Price 2008, J Comput Phys 227,
+//! eq. 28, α_u = 1, v_sig = sqrt(|p_i - p_j|/ρ̄): ArtificialConductivity of standard.hpp): heat
+//! flows from the hotter particle of a pair to the colder where their pressures differ, so the
+//! pressure blip that a contact set up sharp leaves behind diffuses away, and a contact in
+//! pressure balance is left alone. Energy stays exact pair by pair; the pair's entropy grows
+//! (heat flows down the gradient of e), though not each particle's.
+struct CompatibleConductingFlux {
+  static constexpr bool compatible = true;
+  static constexpr bool dissipates_in_expansion = true;
+  static constexpr bool conducts = true;
 };
 
 }  // namespace hvsph

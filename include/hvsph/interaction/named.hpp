@@ -33,8 +33,9 @@ struct NamedInteraction {
 };
 
 //! The name table, each type once and each name once (tested). Names of the variants:
-//! `2` limited linear reconstruction, `2s` the same with Inutsuka's switch, `-kc` the kinematic
-//! continuity of seed eq. (4), `-nc` no contact cohesion (p* ≥ min(p_i, p_j), NoContactCohesion),
+//! `2` limited linear reconstruction, `2s` the same with Inutsuka's switch, `-hf` heat flux, `-kc`
+//! the kinematic continuity of seed eq. (4), `-nc` no contact cohesion (p* ≥ min(p_i, p_j),
+//! NoContactCohesion),
 //! `-sum` summation density and
 //! `-hybrid` the hybrid density, each with the two-shock solver and the compatible energy flux
 //! (interaction/density_update.hpp, contact_solver.hpp, energy_flux.hpp), `-cd` that flux
@@ -67,6 +68,11 @@ inline constexpr std::tuple named_interactions{
         "riemann2s-sum",
         "riemann2-sum at first order where a pair closes faster than min(c)/3 (Inutsuka 2002's "
         "switch)"},
+    NamedInteraction<RiemannConductingSum>{
+        "riemann-hf-sum",
+        "riemann-sum with Price's artificial heat flux (a contact's pressure blip diffuses)"},
+    NamedInteraction<Riemann2ConductingSum>{"riemann2-hf-sum",
+                                            "riemann2-sum with Price's artificial heat flux"},
     NamedInteraction<RiemannHllcSum>{"riemann-hllc-sum",
                                      "riemann-sum with the HLLC contact solver (gases)"},
     NamedInteraction<RiemannExactSum>{

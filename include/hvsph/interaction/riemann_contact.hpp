@@ -6,6 +6,7 @@
 #include "hvsph/interaction/density_update.hpp"
 #include "hvsph/interaction/energy_flux.hpp"
 #include "hvsph/interaction/pair.hpp"
+#include "hvsph/interaction/standard.hpp"
 
 namespace hvsph {
 
@@ -199,6 +200,12 @@ struct RiemannContact {
     out.j.dv = (i.mass * force) * -g.e_ij;
     out.i.de = j.mass * (work_i * v_dot_grad_i + 0.5 * dissipative * v_dot_grad);
     out.j.de = i.mass * (work_j * v_dot_grad_j + 0.5 * dissipative * v_dot_grad);
+    if constexpr (Flux::conducts) {
+      const ArtificialConductivity heat{};
+      const ArtificialConductivity::PairTerms t = heat.pair_terms<D>(i, j);
+      out.i.de += heat.energy_rate(j.mass, i.e, j.e, t, g.dwdr);
+      out.j.de += heat.energy_rate(i.mass, j.e, i.e, t, g.dwdr);
+    }
     if constexpr (!Continuity::summation || Continuity::hybrid) {
       out.i.drho = j.mass * v_dot_grad_i;  // MassContinuity
       out.j.drho = i.mass * v_dot_grad_j;
@@ -248,6 +255,14 @@ using Riemann2Sum = RiemannContact<LinearReconstruction, SummationDensity, Acous
 using Riemann2SwitchedSum =
     RiemannContact<SwitchedLinearReconstruction, SummationDensity, AcousticContactPressure,
                    TwoShockSolver, CompatibleEnergyFlux>;
+//! `riemann-hf-sum`: RiemannSum with Price's artificial conductivity (CompatibleConductingFlux).
+using RiemannConductingSum =
+    RiemannContact<PiecewiseConstant, SummationDensity, AcousticContactPressure, TwoShockSolver,
+                   CompatibleConductingFlux>;
+//! `riemann2-hf-sum`: Riemann2Sum with Price's artificial conductivity.
+using Riemann2ConductingSum =
+    RiemannContact<LinearReconstruction, SummationDensity, AcousticContactPressure, TwoShockSolver,
+                   CompatibleConductingFlux>;
 //! `riemann-hllc-sum`: RiemannSum with the HLLC contact solver (Davis's wave speeds).
 using RiemannHllcSum = RiemannContact<PiecewiseConstant, SummationDensity, AcousticContactPressure,
                                       HllcSolver, CompatibleEnergyFlux>;

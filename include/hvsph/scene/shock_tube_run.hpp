@@ -118,7 +118,8 @@ ShockTubeResult simulate_shock_tube(const ShockTube& tube, Interaction interacti
 //! hvsph/interaction/named.hpp.
 using ShockTubeInteractions =
     InteractionList<Standard<>, Riemann, RiemannKinematic, Riemann2, Riemann2Kinematic, RiemannSum,
-                    Riemann2Sum, Riemann2SwitchedSum, RiemannHllcSum, RiemannExactSum>;
+                    Riemann2Sum, Riemann2SwitchedSum, RiemannConductingSum, Riemann2ConductingSum,
+                    RiemannHllcSum, RiemannExactSum>;
 
 //! A compiled interaction of the shock-tube runs under its run-time name (named.hpp): a name
 //! picks a type once; no switch in the hot loops.
