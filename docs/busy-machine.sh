@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The programs' wall time on a quiet machine and beside one CPU-bound process (docs/performance.md,
-# "A busy machine"): the README's demo (debris_cloud, 4-1289 in RZ at 0.2 mm) and a Sod tube
+# "A busy machine"): the README's demo (debris_cloud, 4-1289 in RZ at 0.2 mm, riemann-nc, its default
+# when measured) and a Sod tube
 # (shock_tube, riemann, N = 1000), each with 2 OpenMP threads, with 2 threads and
 # OMP_WAIT_POLICY=PASSIVE, and with 1 thread; the fastest of three runs of each. Run from the
 # repository root after building the release preset:
@@ -22,7 +23,7 @@ fastest() {  # fastest <env...> -- <command...>: the least wall time of three ru
   printf '%.2f' "$best"
 }
 row() {  # row <label>
-  local demo=("$bin/debris_cloud" --output-dir "$out/demo" --overwrite)
+  local demo=("$bin/debris_cloud" --interaction riemann-nc --output-dir "$out/demo" --overwrite)
   local sod=("$bin/shock_tube" --case sod --particles 1000 --interaction riemann)
   printf '| %s | %s | %s | %s | %s | %s | %s |\n' "$1" \
     "$(fastest OMP_NUM_THREADS=2 "${demo[@]}")" \

@@ -82,11 +82,12 @@ if(HVSPH_BUILD_TESTS AND TARGET shock_tube)
       -DOUTPUT=${hvsph_cli_dir}/shock_tube_cli_existing.csv -P ${hvsph_cli_check})
   list(APPEND hvsph_cli_tests shock_tube_cli_existing_output)
 
-  # A run that blows up (LeBlanc's tube at a Courant number of 50): exit 1, a message naming
+  # A run that blows up (LeBlanc's tube at a Courant number of 50 with the seed's riemann; the
+  # default riemann2-hf-sum runs through it): exit 1, a message naming
   # step and particle, and the last good state in <output>.last_good.csv.
   add_test(NAME shock_tube_cli_fault
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:shock_tube> -DMODE=fault
-      "-DARGS=--case|leblanc|--particles|200|--cfl|50"
+      "-DARGS=--case|leblanc|--particles|200|--cfl|50|--interaction|riemann"
       -DOUTPUT=${hvsph_cli_dir}/shock_tube_cli_fault.csv -P ${hvsph_cli_check})
   list(APPEND hvsph_cli_tests shock_tube_cli_fault)
 

@@ -2,7 +2,7 @@
 // for N = 100, 200, ... up to --max-particles with every interaction, each with SSP-RK2 (named
 // by the interaction alone) and with the leapfrog ("<interaction>+leapfrog"), and writes
 // docs/accuracy-cost.md (table, convergence orders, cheapest scheme per error level) and
-// docs/accuracy-cost.dat (the data behind docs/accuracy-cost.gp, which draws the plot).
+// docs/accuracy-cost.dat with docs/accuracy-cost.gp, the gnuplot script that draws the plot.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -161,7 +161,7 @@ std::string explain_plateaus(const RowTable& rows) {
         "plateau %.5f) this tube converges at order %.2f, but Sod then converges at %.2f "
         "instead of %.2f (its right wave, order %.2f, stalls instead), so `riemann2` keeps the "
         "seed's continuity. Neither form is consistent with the particle spacing across a "
-        "shock; summation density would be (a later issue).\n",
+        "shock; summation density is (the `-sum` schemes above, issue 18).\n",
         order(seed.at("riemann2")), order(seed.at("riemann2"), &R::l1_rho_right_wave),
         p.from_continuity, p.exact, p.from_spacing,
         right_plateau(row_at(seed.at("riemann2-kc"), 1600)).from_continuity,
@@ -172,6 +172,36 @@ std::string explain_plateaus(const RowTable& rows) {
     out += line;
   }
   return out;
+}
+
+//! docs/accuracy-cost.gp: the plot of the data file, one panel per (case, integrator), one line
+//! per interaction (the data's index blocks: per case, the interactions with SSP-RK2, then with
+//! the leapfrog).
+void write_plot_script(std::ostream& gp, const std::filesystem::path& dat,
+                       const std::filesystem::path& png, const std::vector<std::string>& cases,
+                       const std::vector<std::string>& interactions) {
+  gp << "# Written by examples/accuracy_cost with " << dat.filename().string()
+     << "; from the repository root:\n#   gnuplot "
+     << (dat.parent_path() / "accuracy-cost.gp").string() << "\nset terminal pngcairo size 1400,"
+     << 460 * 2 << " font \",10\"\n"
+     << "set output \"" << png.string() << "\"\n"
+     << "set multiplot layout 2," << cases.size() << "\n"
+     << "set logscale xy\nset format y \"10^{%L}\"\nset grid\nset key outside right\n"
+     << "set xlabel \"wall time per run (s, one thread)\"\nset ylabel \"L1(rho)\"\n"
+     << "names = \"";
+  for (const std::string& i : interactions) gp << i << (&i == &interactions.back() ? "" : " ");
+  gp << "\"\n";
+  const std::size_t n = interactions.size();
+  for (const char* integrator : {"SSP-RK2", "leapfrog"}) {
+    const std::size_t half = std::string(integrator) == "SSP-RK2" ? 0 : 1;
+    for (std::size_t c = 0; c < cases.size(); ++c) {
+      const std::size_t first = (2 * c + half) * n;
+      gp << "set title \"" << cases[c] << ", " << integrator << ", N = 100 ... (doubling)\"\n"
+         << "plot for [k=0:" << n - 1 << "] \"" << dat.string() << "\" index " << first
+         << "+k using 4:6 with linespoints lw 2 pt 7 lc k+1 dt 1+k/8 title word(names, k+1)\n";
+    }
+  }
+  gp << "unset multiplot\n";
 }
 
 }  // namespace
@@ -198,7 +228,8 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path md = std::filesystem::path(out_dir) / "accuracy-cost.md";
   const std::filesystem::path dat = std::filesystem::path(out_dir) / "accuracy-cost.dat";
-  for (const auto& f : {md, dat}) {
+  const std::filesystem::path gp = std::filesystem::path(out_dir) / "accuracy-cost.gp";
+  for (const auto& f : {md, dat, gp}) {
     if (std::filesystem::exists(f) && !overwrite) {
       std::cerr << "--output-dir: " << f.string() << " exists; pass --overwrite to replace it\n";
       return 2;
@@ -210,11 +241,12 @@ int main(int argc, char** argv) {
     std::cerr << "--output-dir: cannot create " << out_dir << ": " << made.message() << "\n";
     return 2;
   }
-  std::vector<std::string> schemes;
-  for (const hvsph::ShockTubeScheme& s : hvsph::shock_tube_schemes()) schemes.push_back(s.name);
+  std::vector<std::string> interactions;  // each with SSP-RK2, then each with the leapfrog
   for (const hvsph::ShockTubeScheme& s : hvsph::shock_tube_schemes()) {
-    schemes.push_back(std::string(s.name) + leapfrog_suffix);
+    interactions.push_back(s.name);
   }
+  std::vector<std::string> schemes = interactions;
+  for (const std::string& i : interactions) schemes.push_back(i + leapfrog_suffix);
   std::string cheapest;  // one line per (case, error level) with two or more schemes reaching it
   std::vector<std::pair<std::string, double>> cheapest_levels;  // below the coarsest level
   RowTable rows;
@@ -232,7 +264,8 @@ int main(int argc, char** argv) {
 
   std::ofstream data(dat);
   std::ofstream doc(md);
-  if (!data || !doc) {
+  std::ofstream plot(gp);
+  if (!data || !doc || !plot) {
     std::cerr << "--output-dir: cannot write into " << out_dir << "\n";
     return 1;
   }
@@ -248,6 +281,8 @@ int main(int argc, char** argv) {
     }
   }
 
+  write_plot_script(plot, dat, std::filesystem::path(out_dir) / "accuracy-cost.png", cases,
+                    interactions);
   doc << "# Accuracy versus cost: the shock tubes\n\n"
       << "Generated by `build/release/examples/accuracy_cost --output-dir docs --overwrite` "
          "(then `gnuplot docs/accuracy-cost.gp` for the plot). Every run: equal-mass particles "
@@ -257,6 +292,8 @@ int main(int argc, char** argv) {
          "`ShockTube::pressure_ramp` (0.75 coarse spacings), L1 = ∫|q − q_exact| dx / (B − A). "
          "Wall time: the fastest of up to five runs (runs under a second are repeated), "
          "with the OpenMP threads given by OMP_NUM_THREADS (the figures below: 1).\n\n"
+      << "The impact half (the plate impact and Piekutowski's debris clouds, in RZ and 3D): "
+         "[accuracy-cost-impact.md](accuracy-cost-impact.md).\n\n"
       << "![L1(rho) against wall time](accuracy-cost.png)\n\n";
   for (const std::string& c : cases) {
     doc << "## " << c << ": " << hvsph::shock_tube_case(c).description << "\n\n"
@@ -352,6 +389,6 @@ int main(int argc, char** argv) {
       << explain_plateaus(rows);
   doc << "- **The rarefaction** (left wave) converges at order 0.7-1 for every scheme; the "
          "first-order schemes round its tail over about 60 particles.\n";
-  std::cerr << "wrote " << md.string() << " and " << dat.string() << "\n";
+  std::cerr << "wrote " << md.string() << ", " << dat.string() << " and " << gp.string() << "\n";
   return 0;
 }

@@ -1,6 +1,8 @@
 // The debris cloud of a projectile striking a thin plate (seed §5), in RZ or 3D, with any of the
 // interactions: writes summary.json, a ParaView series (snapshots.pvd + .vtu) and cloud.png.
-// Default: --case 4-1289 --geometry rz --interaction riemann-nc (the README's demo).
+// Default: --case 4-1289 --geometry rz --interaction riemann-hybrid-nc (the README's demo; of the
+// Riemann schemes the smallest largest error of the six Piekutowski velocities at every
+// resolution, docs/accuracy-cost-impact.md; the seed's scheme is riemann-nc).
 // Exit status: 0 on success, 2 on a bad option, 1 when the run fails; a run that fails with a
 // hvsph::SimulationFault writes its last good state to <output-dir>/last_good.vtu first.
 #include "cli_text.hpp"
@@ -31,7 +33,7 @@ namespace {
 struct Options {
   std::string case_name = "4-1289";
   std::string geometry = "rz";
-  std::string interaction = "riemann-nc";
+  std::string interaction = "riemann-hybrid-nc";
   std::string output_dir = "debris-cloud";
   int snapshots = 0;  // 0: the case's
   bool overwrite = false;

@@ -176,7 +176,8 @@ int main(int argc, char** argv) {
       "1D shock tube of two ideal gases, compared with the exact Riemann solution.\n"
       "A --case sets every physical option; options given explicitly override it."};
 
-  std::string case_name = "sod", interaction_name = "riemann", output;
+  // the default scheme: the cheapest at the finest levels of docs/accuracy-cost.md (Sod)
+  std::string case_name = "sod", interaction_name = "riemann2-hf-sum", output;
   std::vector<double> left, right, domain;
   double gamma = 0.0, gamma_left = 0.0, gamma_right = 0.0, x0 = 0.0, t_end = 0.0;
   int particles = 0;

@@ -692,6 +692,8 @@ TEST_CASE("noh sedov RZ: Noh at Δ = 0.02 and Sedov with HLLC (measurement)" * d
   noh("riemann-hllc-sum", hvsph::RiemannHllcSum{});
   noh("riemann2-sum", hvsph::Riemann2Sum{});
   noh("riemann2s-sum", hvsph::Riemann2SwitchedSum{});
+  noh("riemann-hf-sum", hvsph::RiemannConductingSum{});
+  noh("riemann2-hf-sum", hvsph::Riemann2ConductingSum{});
   noh("standard", hvsph::Standard<>{});
   hvsph::SedovBlast sedov;
   sedov.extent = 0.6;
