@@ -208,7 +208,7 @@ void write_plot_script(std::ostream& gp, const std::filesystem::path& dat,
 
 int main(int argc, char** argv) {
   CLI::App app{"hvsph accuracy versus cost on the shock tubes"};
-  int max_particles = 6400;
+  int max_particles = 3200;  // the convergence orders are fitted over 400 ≤ N ≤ 3200
   std::string out_dir = "docs";
   std::vector<std::string> cases{"sod", "seed-kbar"};
   bool overwrite = false;

@@ -52,7 +52,7 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
     "late-output@output.times[0]: must be a time in (0, end_time 7.2"
     "uncompiled@interaction: the combination rz riemann-kc-nc mie-gruneisen is not compiled into hvsph-run, which has:|rz riemann-nc mie-gruneisen"
     "scheme-variant-twice@interaction.contact_pressure: the scheme riemann-nc sets it (leave it out, or name the scheme riemann)"
-    "scheme-unknown@interaction.scheme: must be one of standard, standard-no-heat-flux, riemann, riemann-kc, riemann2, riemann2-kc, riemann-nc, riemann-kc-nc, riemann2-nc, riemann-sum, riemann2-sum, riemann-hllc-sum, riemann-exact-sum, riemann-hybrid-nc, riemann-hybrid-cd, got riemann-acoustic"
+    "scheme-unknown@interaction.scheme: must be one of standard, standard-no-heat-flux, riemann, riemann-kc, riemann2, riemann2-kc, riemann-nc, riemann-kc-nc, riemann2-nc, riemann-sum, riemann2-sum, riemann2s-sum, riemann-hf-sum, riemann2-hf-sum, riemann-hllc-sum, riemann-exact-sum, riemann-hybrid-nc, riemann-hybrid-cd, got riemann-acoustic"
     "viscosity-on-riemann@interaction.viscosity: only the standard scheme has it (scheme is riemann)"
     "tube-x0-outside@setup.x0: must be inside the domain (-12, 12), got 20"
     "syntax@syntax.json:4:13: JSON syntax error: parse error at line 4, column 13"
@@ -112,7 +112,7 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
           -DSCENE=${hvsph_scenes}/debris-${case}.json -DDIR=${hvsph_run_out}/debris_${case}
           "-DARGS=--coarsen|${coarsen}|--end-time|1.5"
           -DEXAMPLE=$<TARGET_FILE:debris_cloud>
-          "-DEXAMPLE_ARGS=--case|${case}|--spacing|${spacing}|--t-end|1.5|--snapshots|${snapshots}"
+          "-DEXAMPLE_ARGS=--case|${case}|--interaction|riemann-nc|--spacing|${spacing}|--t-end|1.5|--snapshots|${snapshots}"
           -P ${hvsph_run_check})
       list(APPEND hvsph_run_tests hvsph_run_cli_debris_${case})
     endforeach()

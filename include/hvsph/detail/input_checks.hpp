@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "hvsph/detail/checks.hpp"
 #include "hvsph/particles.hpp"
@@ -58,6 +59,15 @@ template <Dimension D>
 bool valid_particle(const Particles<D>& p, std::size_t i) {
   return p.x[i].allFinite() && p.v[i].allFinite() && std::isfinite(p.e[i]) &&
          std::isfinite(p.rho[i]) && p.rho[i] > 0.0;
+}
+
+//! A position as a plain vector of its D::dims coordinates (FaultDetails::position), copied one
+//! by one: vector::assign from Eigen's data() makes g++ 12 warn of a null memmove (-Wnonnull).
+template <Dimension D>
+std::vector<double> position_vector(const typename D::Vector& x) {
+  std::vector<double> out(static_cast<std::size_t>(D::dims));
+  for (int k = 0; k < D::dims; ++k) out[static_cast<std::size_t>(k)] = x[k];
+  return out;
 }
 
 //! The first bad field of particle i (valid_particle false) and its value: "x", "v", "rho", "e".

@@ -126,7 +126,7 @@ const {
   d.step = steps_ + 1;
   d.time = time_;
   d.particle = particles_.id[i];
-  d.position.assign(particles_.x[i].data(), particles_.x[i].data() + D::dims);
+  d.position = detail::position_vector<D>(particles_.x[i]);
   d.field = field;
   d.value = value;
   d.reason = steps_ > 0 ? "previous time step " + describe(last_step_) : "first step";
@@ -155,7 +155,7 @@ void Solver<D, K, I, E, Options...>::state_fault(std::size_t bad, int stage) {
   d.step = steps_;
   d.time = time_;
   d.particle = particles_.id[bad];
-  d.position.assign(particles_.x[bad].data(), particles_.x[bad].data() + D::dims);
+  d.position = detail::position_vector<D>(particles_.x[bad]);
   const auto [field, value] = detail::first_bad_field(particles_, bad);
   d.field = field;
   d.value = value;
