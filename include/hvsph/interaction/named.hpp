@@ -33,11 +33,10 @@ struct NamedInteraction {
 };
 
 //! The name table, each type once and each name once (tested). Names of the variants:
-//! `2` limited linear reconstruction, `2s` the same with Inutsuka's switch, `-hf` heat flux, `-kc`
-//! the kinematic continuity of seed eq. (4), `-nc` no contact cohesion (p* ≥ min(p_i, p_j),
-//! NoContactCohesion),
-//! `-sum` summation density and
-//! `-hybrid` the hybrid density, each with the two-shock solver and the compatible energy flux
+//! `2` limited linear reconstruction, `2s` the same with Inutsuka's switch, `-hf` Price's heat
+//! flux, `-kc` the kinematic continuity of seed eq. (4), `-nc` no contact cohesion
+//! (p* ≥ min(p_i, p_j), NoContactCohesion), `-sum` summation density and `-hybrid` the hybrid
+//! density, each with the two-shock solver and the compatible energy flux
 //! (interaction/density_update.hpp, contact_solver.hpp, energy_flux.hpp), `-cd` that flux
 //! dissipating in compression only.
 inline constexpr std::tuple named_interactions{
