@@ -674,6 +674,7 @@ TEST_CASE("noh sedov 3D on SPH-EXA's lattice (measurement)" * doctest::skip()) {
   run("riemann-sum", hvsph::RiemannSum{});
   run("riemann2-sum", hvsph::Riemann2Sum{});
   run("riemann2s-sum", hvsph::Riemann2SwitchedSum{});
+  run("riemann2-hf-sum", hvsph::Riemann2ConductingSum{});
   run("standard", hvsph::Standard<>{});
 }
 
