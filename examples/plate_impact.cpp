@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
       "1D planar plate impact of a flyer on a target at rest (Mie-Gruneisen solids, free\n"
       "outer faces), measured against the exact impact on the linear Hugoniots."};
 
-  // the default scheme: the plateau within 0.01 %, U_s and u_fs within 0.6 % (docs/validation.md)
+  // the default scheme: the plateau within 0.01 %, U_s and u_fs within 1 % (docs/validation.md)
   std::string flyer_name = "al6061-t6", target_name = "al6061-t6",
               interaction_name = "riemann-hybrid-cd";
   double t_end = 0.0;
