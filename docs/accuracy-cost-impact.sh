@@ -23,32 +23,34 @@ export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
 # that fails or takes longer than LIMIT seconds (default 600) leaves a record saying so, which
 # docs/accuracy-cost-impact.py lists.
 limit=${LIMIT:-600}
-failed() {  # failed <file> <what> <exit status>
-  printf '{"failed": "%s", "exit_status": %d, "limit_s": %d}\n' "$2" "$3" "$limit" > "$1"
+limited() {  # limited <result file> <what> <command...>: 0 if the command ran, else a record
+  local file=$1 what=$2 status=0
+  shift 2
+  timeout "$limit" "$@" || status=$?
+  [ "$status" = 0 ] && return 0
+  printf '{"failed": "%s", "exit_status": %d, "limit_s": %d}\n' "$what" "$status" "$limit" > "$file"
+  return 1
 }
 for scheme in standard riemann riemann-kc riemann2 riemann-sum riemann-hybrid-nc \
     riemann-hybrid-cd; do
   for n in 100 200 400 800; do
     file="$out/plate-6.7-$scheme-$n.json"
     [ -e "$file" ] && continue
-    status=0
-    timeout "$limit" "$bin/plate_impact" --velocity 6.7 --particles "$n" --interaction "$scheme" \
-      --json > "$file.part" || status=$?
-    if [ "$status" = 0 ]; then mv "$file.part" "$file"; else
-      rm -f "$file.part"; failed "$file" "plate_impact $scheme $n" "$status"; fi
+    limited "$file" "plate_impact $scheme $n" "$bin/plate_impact" --velocity 6.7 \
+      --particles "$n" --interaction "$scheme" --json > "$file.part" && mv "$file.part" "$file"
+    rm -f "$file.part"
   done
 done
 
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 debris() {  # debris <shot> <geometry> <spacing> <scheme>
-  local name="$1-$2-$4-$3" status=0
+  local name="$1-$2-$4-$3"
   local file="$out/debris-$name.json"
   [ -e "$file" ] && return
-  timeout "$limit" "$bin/debris_cloud" --quiet --overwrite --case "$1" --geometry "$2" \
-    --spacing "$3" --interaction "$4" --output-dir "$scratch/$name" > /dev/null || status=$?
-  if [ "$status" = 0 ]; then cp "$scratch/$name/summary.json" "$file"; else
-    failed "$file" "debris_cloud $1 $2 $3 $4" "$status"; fi
+  limited "$file" "debris_cloud $1 $2 $3 $4" "$bin/debris_cloud" --quiet --overwrite \
+    --case "$1" --geometry "$2" --spacing "$3" --interaction "$4" \
+    --output-dir "$scratch/$name" > /dev/null && cp "$scratch/$name/summary.json" "$file"
   rm -rf "${scratch:?}/$name"
 }
 for scheme in standard riemann riemann-nc riemann-kc-nc riemann2-nc riemann-hybrid-nc; do

@@ -192,11 +192,12 @@ void write_plot_script(std::ostream& gp, const std::filesystem::path& dat,
   for (const std::string& i : interactions) gp << i << (&i == &interactions.back() ? "" : " ");
   gp << "\"\n";
   const std::size_t n = interactions.size();
-  for (const char* integrator : {"SSP-RK2", "leapfrog"}) {
-    const std::size_t half = std::string(integrator) == "SSP-RK2" ? 0 : 1;
+  const char* const integrators[] = {"SSP-RK2", "leapfrog"};  // the two halves of each case
+  for (std::size_t half = 0; half < 2; ++half) {
     for (std::size_t c = 0; c < cases.size(); ++c) {
       const std::size_t first = (2 * c + half) * n;
-      gp << "set title \"" << cases[c] << ", " << integrator << ", N = 100 ... (doubling)\"\n"
+      gp << "set title \"" << cases[c] << ", " << integrators[half]
+         << ", N = 100 ... (doubling)\"\n"
          << "plot for [k=0:" << n - 1 << "] \"" << dat.string() << "\" index " << first
          << "+k using 4:6 with linespoints lw 2 pt 7 lc k+1 dt 1+k/8 title word(names, k+1)\n";
     }

@@ -7,6 +7,7 @@
 #include "hvsph/eos/ideal_gas.hpp"
 #include "hvsph/eos/mie_gruneisen.hpp"
 #include "hvsph/interaction/pair.hpp"
+#include "hvsph/interaction/heat_flux.hpp"
 #include "hvsph/interaction/standard.hpp"
 #include "hvsph/interaction/contact_solver.hpp"
 #include "hvsph/interaction/density_update.hpp"

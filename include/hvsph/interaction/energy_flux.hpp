@@ -46,7 +46,7 @@ struct CompatibleCompressionFlux {
 };
 
 //! The compatible flux with Price's artificial conductivity added (Price 2008, J Comput Phys 227,
-//! eq. 28, α_u = 1, v_sig = sqrt(|p_i - p_j|/ρ̄): ArtificialConductivity of standard.hpp): heat
+//! eq. 28, α_u = 1, v_sig = sqrt(|p_i - p_j|/ρ̄): ArtificialConductivity of heat_flux.hpp): heat
 //! flows from the hotter particle of a pair to the colder where their pressures differ, so the
 //! pressure blip that a contact set up sharp leaves behind diffuses away, and a contact in
 //! pressure balance is left alone. Energy stays exact pair by pair; the pair's entropy grows

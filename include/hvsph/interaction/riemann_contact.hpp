@@ -5,8 +5,8 @@
 #include "hvsph/interaction/contact_solver.hpp"
 #include "hvsph/interaction/density_update.hpp"
 #include "hvsph/interaction/energy_flux.hpp"
+#include "hvsph/interaction/heat_flux.hpp"
 #include "hvsph/interaction/pair.hpp"
-#include "hvsph/interaction/standard.hpp"
 
 namespace hvsph {
 
