@@ -104,11 +104,13 @@ SolverOf<D, I> make_solver(std::size_t n, double eta, I interaction = {},
   return SolverOf<D, I>(lattice<D>(n), {hvsph::IdealGas(adiabatic_index)}, interaction, settings);
 }
 
-//! Sets the OpenMP thread count; false (and the benchmark skipped) when more than one thread is
-//! asked of a build without OpenMP.
+//! Sets the OpenMP thread count, in a fixed team (a benchmark times the count it names, so the
+//! team does not follow the machine's load, threads.hpp); false (and the benchmark skipped) when
+//! more than one thread is asked of a build without OpenMP.
 inline bool set_threads(benchmark::State& state, std::int64_t threads) {
 #ifdef _OPENMP
   (void)state;
+  hvsph::follow_machine_load(false);
   omp_set_num_threads(static_cast<int>(threads));
   return true;
 #else

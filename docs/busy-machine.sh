@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The programs' wall time on a quiet machine and beside one CPU-bound process (docs/performance.md,
-# "A busy machine"): the README's demo (debris_cloud, 4-1289 in RZ at 0.2 mm, riemann-nc, its default
-# when measured) and a Sod tube
-# (shock_tube, riemann, N = 1000), each with 2 OpenMP threads, with 2 threads and
-# OMP_WAIT_POLICY=PASSIVE, and with 1 thread; the fastest of three runs of each. Run from the
-# repository root after building the release preset:
+# "A busy machine"): the README's demo (debris_cloud as it is, 4-1289 in RZ at 0.2 mm) and a Sod
+# tube (shock_tube, riemann, N = 1000), each with 2 OpenMP threads as the programs run them (the
+# team follows the machine's load, include/hvsph/threads.hpp), with 2 threads in a fixed team
+# (OMP_DYNAMIC=false, what every run did before), the same with OMP_WAIT_POLICY=PASSIVE, and with
+# 1 thread; the fastest of three runs of each. Run from the repository root after building the
+# release preset:
 #   cmake --preset release && cmake --build --preset release -j2 --target debris_cloud shock_tube
 #   bash docs/busy-machine.sh
 set -euo pipefail
@@ -22,19 +23,19 @@ fastest() {  # fastest <env...> -- <command...>: the least wall time of three ru
   done
   printf '%.2f' "$best"
 }
-row() {  # row <label>
-  local demo=("$bin/debris_cloud" --interaction riemann-nc --output-dir "$out/demo" --overwrite)
-  local sod=("$bin/shock_tube" --case sod --particles 1000 --interaction riemann)
-  printf '| %s | %s | %s | %s | %s | %s | %s |\n' "$1" \
-    "$(fastest OMP_NUM_THREADS=2 "${demo[@]}")" \
-    "$(fastest OMP_NUM_THREADS=2 OMP_WAIT_POLICY=PASSIVE "${demo[@]}")" \
-    "$(fastest OMP_NUM_THREADS=1 "${demo[@]}")" \
-    "$(fastest OMP_NUM_THREADS=2 "${sod[@]}")" \
-    "$(fastest OMP_NUM_THREADS=2 OMP_WAIT_POLICY=PASSIVE "${sod[@]}")" \
-    "$(fastest OMP_NUM_THREADS=1 "${sod[@]}")"
+columns() {  # columns <command...>: the four runs of one program, as table cells
+  printf ' %s | %s | %s | %s |' "$(fastest OMP_NUM_THREADS=2 "$@")" \
+    "$(fastest OMP_NUM_THREADS=2 OMP_DYNAMIC=false "$@")" \
+    "$(fastest OMP_NUM_THREADS=2 OMP_DYNAMIC=false OMP_WAIT_POLICY=PASSIVE "$@")" \
+    "$(fastest OMP_NUM_THREADS=1 "$@")"
 }
-echo "| machine | demo, 2 threads | demo, 2 threads, passive | demo, 1 thread | Sod, 2 threads | Sod, 2 threads, passive | Sod, 1 thread |"
-echo "|---|---|---|---|---|---|---|"
+demo=("$bin/debris_cloud" --output-dir "$out/demo" --overwrite)
+sod=("$bin/shock_tube" --case sod --particles 1000 --interaction riemann)
+row() {  # row <label>
+  printf '| %s |%s%s\n' "$1" "$(columns "${demo[@]}")" "$(columns "${sod[@]}")"
+}
+echo "| machine | demo, 2 threads | demo, 2 fixed | demo, 2 fixed, passive | demo, 1 thread | Sod, 2 threads | Sod, 2 fixed | Sod, 2 fixed, passive | Sod, 1 thread |"
+echo "|---|---|---|---|---|---|---|---|---|"
 row quiet
 sh -c 'while :; do :; done' &
 hog=$!

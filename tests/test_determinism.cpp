@@ -2,7 +2,9 @@
 // and two OpenMP threads (every particle's sums are computed by one thread in a fixed neighbour
 // order, or in the symmetric pass in an order that the lists fix, the neighbour lists are built
 // thread-count independently, and the state check is a min-reduction), for a 1D shock tube with
-// Riemann2, an RZ two-material impact and a 3D gas cube, over several re-sortings.
+// Riemann2, an RZ two-material impact and a 3D gas cube, over several re-sortings. And the
+// load-aware team (threads.hpp) that picks that count on a shared machine: its parsing of /proc,
+// its choice, and that it leaves a core to a busy process beside it.
 #include <doctest/doctest.h>
 
 #include <hvsph/detail/openmp.hpp>
@@ -16,11 +18,20 @@
 #include <hvsph/material/library.hpp>
 #include <hvsph/scene/bodies.hpp>
 #include <hvsph/solver.hpp>
+#include <hvsph/threads.hpp>
 
 #include <bit>
+#include <chrono>
 #include <cstdint>
+#include <limits>
 #include <random>
+#include <thread>
 #include <vector>
+#if defined(__linux__)
+#include <csignal>
+#include <sys/wait.h>
+#include <unistd.h>
+#endif
 
 namespace {
 
@@ -113,14 +124,19 @@ Outcome<hvsph::Space> cube_run() {
   return {solver.particles(), solver.time(), solver.steps()};
 }
 
-//! Runs f with `threads` OpenMP threads (without OpenMP: as it is), restoring the setting.
+//! Runs f with `threads` OpenMP threads (without OpenMP: as it is), restoring the setting; the
+//! team does not follow the machine's load meanwhile (under `ctest -j2` it would take one).
 template <class F>
 auto with_threads([[maybe_unused]] int threads, F&& f) {
 #if defined(_OPENMP)
   const int before = omp_get_max_threads();
+  const bool following = hvsph::follows_machine_load();
+  hvsph::follow_machine_load(false);
   omp_set_num_threads(threads);
+  REQUIRE(hvsph::solver_threads() == threads);
   auto out = f();
   omp_set_num_threads(before);
+  hvsph::follow_machine_load(following);
   return out;
 #else
   return f();
@@ -160,4 +176,58 @@ TEST_CASE("a 3D gas cube is bit-reproducible, whatever the thread count (symmetr
   SUBCASE("standard") { check_deterministic(cube_run<hvsph::Standard<>>); }
   SUBCASE("riemann") { check_deterministic(cube_run<hvsph::Riemann>); }
   SUBCASE("riemann2") { check_deterministic(cube_run<hvsph::Riemann2>); }
+}
+
+TEST_CASE("the load-aware team reads /proc and leaves the cores that other processes keep busy") {
+  using hvsph::detail::free_core_team;
+  using hvsph::detail::procs_running;
+  using hvsph::detail::running_state;
+  CHECK(procs_running("cpu  1 2 3\nctxt 9\nprocs_running 3\nprocs_blocked 0\n") == 3);
+  CHECK(procs_running("cpu 1\nprocs_running 12") == 12);
+  CHECK_FALSE(procs_running("cpu 1\nxprocs_running 4\n").has_value());
+  CHECK_FALSE(procs_running("procs_running x\n").has_value());
+  // the name may hold spaces and parentheses: the state follows the last ')'
+  CHECK(running_state("4711 (hvsph) run) R 1 4711 4711 0 -1"));
+  CHECK_FALSE(running_state("4711 (R) S 1 4711"));
+  CHECK_FALSE(running_state("no fields"));
+  using hvsph::detail::busy_cores;
+  CHECK(busy_cores(std::vector<int>{}) == 0);
+  CHECK(busy_cores(std::vector<int>{3}) == 3);
+  CHECK(busy_cores(std::vector<int>{0, 0, 3, 0, 0}) == 0);  // a process passing in one sample
+  CHECK(busy_cores(std::vector<int>{1, 0, 1, 1, 1}) == 1);  // a busy one, out of sight once
+  CHECK(busy_cores(std::vector<int>{1, 0, 1, 0}) == 0);     // half the time: not a busy core
+  CHECK(busy_cores(std::vector<int>{2, 3, 2, 2}) == 2);
+  CHECK(free_core_team(2, 0) == 2);
+  CHECK(free_core_team(2, 1) == 1);
+  CHECK(free_core_team(2, 3) == 1);  // never no thread
+  CHECK(free_core_team(16, 2) == 14);
+#if defined(__linux__) && defined(_OPENMP)
+  hvsph::detail::LoadAwareTeam team;
+  const int cores = hvsph::detail::LoadAwareTeam::cores();
+  if (!team.enabled()) {
+    MESSAGE("the load cannot be read here (one core, no /proc/stat or OMP_DYNAMIC=false)");
+    return;
+  }
+  CHECK(hvsph::detail::LoadAwareTeam::own_running() >= 1);
+  const pid_t busy = fork();  // a CPU-bound process beside this one
+  REQUIRE(busy >= 0);
+  if (busy == 0) {
+    volatile unsigned long spins = 0;  // a side effect every turn: the loop is not elided
+    for (;;) spins = spins + 1;
+  }
+  for (int k = 0; k < hvsph::detail::LoadAwareTeam::window; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    team.sample();
+  }
+  const int limit = hvsph::detail::team_limit().load();
+  kill(busy, SIGKILL);
+  waitpid(busy, nullptr, 0);
+  CAPTURE(cores);
+  CHECK(limit <= cores - 1);  // the busy process keeps a core (so may ctest's other tests)
+  CHECK(limit >= 1);
+  CHECK(hvsph::solver_threads() <= limit);
+  team.enable(false);  // back to OpenMP's setting
+  CHECK(hvsph::detail::team_limit().load() == std::numeric_limits<int>::max());
+  CHECK(hvsph::solver_threads() == omp_get_max_threads());
+#endif
 }

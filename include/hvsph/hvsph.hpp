@@ -39,6 +39,7 @@
 #include "hvsph/scene/sedov.hpp"
 #include "hvsph/time_step.hpp"
 #include "hvsph/settings.hpp"
+#include "hvsph/threads.hpp"
 #include "hvsph/evaluation/rates.hpp"
 #include "hvsph/evaluation/pair_pass.hpp"
 #include "hvsph/evaluation/ghosts.hpp"

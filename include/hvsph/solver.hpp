@@ -28,6 +28,7 @@
 #include "hvsph/neighbour/cell_list.hpp"
 #include "hvsph/particles.hpp"
 #include "hvsph/settings.hpp"
+#include "hvsph/threads.hpp"
 
 namespace hvsph {
 
@@ -65,6 +66,7 @@ class Solver {
          SolverSettings settings = {}, EffectList effects = {}, UserBoundaries boundaries = {})
       : Solver(ParticleStore(std::move(particles)), std::move(materials), interaction, settings,
                std::move(effects), std::move(boundaries), 0) {
+    detail::load_aware_team().poll();
     evaluator_.build_neighbours(particles_);
     reorder();
     initial_budget_ = budget();
@@ -212,6 +214,7 @@ class Solver {
   //! ρ or e or a ρ ≤ 0 (then particles() is that faulty state, time() and steps() count the
   //! step, and last_good_particles() is the state before it).
   TimeStepInfo step(double dt_max = std::numeric_limits<double>::infinity()) {
+    detail::load_aware_team().poll();  // the threads the machine's other work leaves (threads.hpp)
     state_fault_ = false;
     if (steps_ > 0 && steps_ % static_cast<std::size_t>(settings_.reorder_every) == 0) reorder();
     Stepping c{*this};

@@ -22,7 +22,7 @@ std::uint64_t fingerprint(const P& p) {
   const auto word = [](double v) { return std::bit_cast<std::uint64_t>(v); };
   const std::size_t n = p.size();
   std::uint64_t sum = mix(n);
-  HVSPH_PRAGMA(omp parallel for schedule(static) reduction(+ : sum))
+  HVSPH_PRAGMA(omp parallel for schedule(static) reduction(+ : sum) HVSPH_TEAM)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t h = (i + 1) * odd;
     for (int d = 0; d < p.x[i].size(); ++d) {

@@ -79,7 +79,7 @@ struct DensitySumPass {
       });
     } else {
       const auto& x = ev.search_positions();
-      HVSPH_PRAGMA(omp parallel) {  // one decoding buffer per thread
+      HVSPH_PRAGMA(omp parallel HVSPH_TEAM) {  // one decoding buffer per thread
         NeighbourBuffer buffer;
         HVSPH_PRAGMA(omp for schedule(dynamic, 256))
         for (std::size_t i = 0; i < n; ++i) {

@@ -134,7 +134,7 @@ struct GradientPass {
     const std::size_t n = p.size();
     ev.grad_p_.resize(n);
     ev.strain_rate_.resize(n);
-    HVSPH_PRAGMA(omp parallel) {  // one decoding buffer per thread
+    HVSPH_PRAGMA(omp parallel HVSPH_TEAM) {  // one decoding buffer per thread
       NeighbourBuffer buffer;
       HVSPH_PRAGMA(omp for schedule(dynamic, 256))
       for (std::size_t i = 0; i < n; ++i) {

@@ -68,7 +68,7 @@ PassBlocks pass_blocks(const S& search, std::size_t n) {
     // a full list holds each pair both ways, and the pass takes the j > i of them
     backward = pairs_once ? reach.backward : 0;
   } else {
-    HVSPH_PRAGMA(omp parallel reduction(max : forward, backward)) {
+    HVSPH_PRAGMA(omp parallel reduction(max : forward, backward) HVSPH_TEAM) {
       NeighbourBuffer buffer;
       HVSPH_PRAGMA(omp for schedule(static))
       for (std::size_t i = 0; i < n; ++i) {
@@ -91,7 +91,7 @@ void for_each_owner_in_blocks(const S& search, std::size_t n, F&& add_pairs_of) 
   const PassBlocks split = pass_blocks<pairs_once>(search, n);
   const std::size_t size = split.size, colours = split.colours;
   const std::size_t blocks = (n + size - 1) / size;
-  HVSPH_PRAGMA(omp parallel) {  // one decoding buffer per thread
+  HVSPH_PRAGMA(omp parallel HVSPH_TEAM) {  // one decoding buffer per thread
     NeighbourBuffer buffer;
     for (std::size_t colour = 0; colour < colours; ++colour) {
       HVSPH_PRAGMA(omp for schedule(dynamic, 1))

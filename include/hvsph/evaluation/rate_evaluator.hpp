@@ -478,7 +478,7 @@ class RateEvaluator {
     const Particles<D>& p = particles();
     const std::size_t n = p.size();
     signal_.assign(n, 0.0);
-    HVSPH_PRAGMA(omp parallel) {  // one decoding buffer per thread
+    HVSPH_PRAGMA(omp parallel HVSPH_TEAM) {  // one decoding buffer per thread
       NeighbourBuffer buffer;
       HVSPH_PRAGMA(omp for schedule(dynamic, 256))
       for (std::size_t i = 0; i < n; ++i) {

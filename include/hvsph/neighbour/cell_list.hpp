@@ -428,7 +428,7 @@ class CellList {
     block_count_.assign(blocks * n, 0);    // block_count_[b n + i]: codes of i from block b
     last_entry_.assign(blocks * n, none);  // last_entry_[b n + i]: the last j block b gave i
     std::uint64_t total_entries = 0;
-    HVSPH_PRAGMA(omp parallel for schedule(static, 1) reduction(+ : total_entries))
+    HVSPH_PRAGMA(omp parallel for schedule(static, 1) reduction(+ : total_entries) HVSPH_TEAM)
     for (std::size_t b = 0; b < blocks; ++b) {
       std::uint32_t* count = block_count_.data() + b * n;
       std::uint32_t* last = last_entry_.data() + b * n;
@@ -452,7 +452,7 @@ class CellList {
     // added[i]: codes i gains; block_count_ becomes each block's first slot after i's narrow list
     std::vector<std::uint32_t> added(n);
     std::uint64_t total_added = 0;
-    HVSPH_PRAGMA(omp parallel for schedule(static) reduction(+ : total_added))
+    HVSPH_PRAGMA(omp parallel for schedule(static) reduction(+ : total_added) HVSPH_TEAM)
     for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t sum = 0;
       for (std::size_t b = 0; b < blocks; ++b) {
@@ -478,7 +478,7 @@ class CellList {
     // The narrow list of j sits at [offsets[j], offsets[j] + narrow_length_[j]); its transposed
     // codes follow, block b's from slot block_count_[b n + i] on.
     std::fill(last_entry_.begin(), last_entry_.end(), none);
-    HVSPH_PRAGMA(omp parallel for schedule(static, 1))
+    HVSPH_PRAGMA(omp parallel for schedule(static, 1) HVSPH_TEAM)
     for (std::size_t b = 0; b < blocks; ++b) {
       std::uint32_t* slot = block_count_.data() + b * n;
       std::uint32_t* last = last_entry_.data() + b * n;
