@@ -246,6 +246,8 @@ std::string interaction_help() {
 
 int main(int argc, char** argv) {
   CLI::App app{"hvsph debris cloud: a projectile through a thin plate (seed paper, section 5)"};
+  app.set_version_flag("--version",
+                       std::string("debris_cloud (hvsph ") + hvsph::version_string + ")");
   Options o;
   hvsph::DebrisCloud scene;
   std::string cases;

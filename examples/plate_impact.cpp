@@ -26,6 +26,7 @@
 #include "hvsph/analysis/hugoniot.hpp"
 #include "hvsph/detail/named.hpp"
 #include "hvsph/material/library.hpp"
+#include "hvsph/version.hpp"
 
 namespace {
 
@@ -96,6 +97,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "1D planar plate impact of a flyer on a target at rest (Mie-Gruneisen solids, free\n"
       "outer faces), measured against the exact impact on the linear Hugoniots."};
+  app.set_version_flag("--version",
+                       std::string("plate_impact (hvsph ") + hvsph::version_string + ")");
 
   // the default scheme: the plateau within 0.01 %, U_s and u_fs within 1 % (docs/validation.md)
   std::string flyer_name = "al6061-t6", target_name = "al6061-t6",

@@ -32,6 +32,7 @@
 #include "hvsph/scene/shock_tube.hpp"
 #include "hvsph/scene/shock_tube_run.hpp"
 #include "hvsph/solver.hpp"
+#include "hvsph/version.hpp"
 
 namespace {
 
@@ -175,6 +176,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "1D shock tube of two ideal gases, compared with the exact Riemann solution.\n"
       "A --case sets every physical option; options given explicitly override it."};
+  app.set_version_flag("--version",
+                       std::string("shock_tube (hvsph ") + hvsph::version_string + ")");
 
   // the default scheme: the cheapest at the finest levels of docs/accuracy-cost.md (Sod)
   std::string case_name = "sod", interaction_name = "riemann2-hf-sum", output;

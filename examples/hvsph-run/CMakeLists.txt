@@ -40,6 +40,10 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
   set_tests_properties(hvsph_run_cli_list_schemes PROPERTIES PASS_REGULAR_EXPRESSION
     "1d standard-no-heat-flux ideal-gas: Solver<hvsph::Line, CubicBSpline, hvsph::StandardNoHeatFlux")
   list(APPEND hvsph_run_tests hvsph_run_cli_list_schemes)
+  add_test(NAME hvsph_run_cli_version COMMAND hvsph_run --version)
+  set_tests_properties(hvsph_run_cli_version PROPERTIES PASS_REGULAR_EXPRESSION
+    "^hvsph-run \\(hvsph ${PROJECT_VERSION}\\)")
+  list(APPEND hvsph_run_tests hvsph_run_cli_version)
 
   # Bad scene files, each "<file stem>;<text>|<text>...": exit 2, every text on stderr, no output.
   set(hvsph_run_bad
@@ -148,9 +152,10 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
     endforeach()
   endif()
 
-  # A run with a checkpoint inside the cloud-sampling window, continued from it: bit for bit.
+  # A run with a checkpoint inside the cloud-sampling window, continued from it: bit for bit;
+  # and interrupted halfway (Ctrl-C's path), continued in place as it says: bit for bit.
   add_test(NAME hvsph_run_cli_restart
-    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=restart
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=restart -DINTERRUPT=ON
       -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/test-scenes/restart.json
       -DDIR=${hvsph_run_out}/restart -DFINAL=snapshot_0004.vtu -P ${hvsph_run_check})
   add_test(NAME hvsph_run_cli_restart_leapfrog

@@ -7,7 +7,8 @@
 #           and the same profile (profile.csv against the example's --output, byte for byte).
 # restart:  the scene with a checkpoint (ARGS), then --restart from DIR/checkpoint_0000.ckp into
 #           DIR-restart: the final snapshot -DFINAL=<snapshot_k.vtu> and the summary's velocities
-#           are the same bit for bit.
+#           are the same bit for bit; with -DINTERRUPT=ON also a run interrupted halfway and
+#           continued with the command it prints, in its own directory.
 # threads:  the scene (ARGS) with --threads 1, then --threads 2: the same FINAL snapshot.
 # existing: a second run into DIR exits 2 and leaves summary.json as it was.
 # fault:    the run blows up: exit 1, stderr names the step, the particle and every text of
@@ -125,6 +126,48 @@ if(MODE STREQUAL "restart")
   if(NOT a STREQUAL b)
     message(FATAL_ERROR "steps: ${a} uninterrupted, ${b} restarted")
   endif()
+  if(NOT INTERRUPT)
+    return()
+  endif()
+  # Interrupted halfway, by the SIGINT that the run raises itself after that step
+  # (HVSPH_RUN_INTERRUPT_AT_STEP, the path of a Ctrl-C): exit 130, interrupted.ckp and a summary
+  # that says so; the command it prints, run as printed (in the same directory, without
+  # --overwrite), ends with the uninterrupted run's FINAL bit for bit.
+  math(EXPR half "${a} / 2")
+  set(idir "${DIR}-interrupted")
+  file(REMOVE_RECURSE "${idir}")
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env HVSPH_RUN_INTERRUPT_AT_STEP=${half}
+      "${PROGRAM}" ${args} "${SCENE}" --quiet --output-dir "${idir}"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(shown "interrupted at step ${half}\n  exit: ${rc}\n  stderr: ${err}")
+  if(NOT rc EQUAL 130 OR NOT EXISTS "${idir}/interrupted.ckp")
+    message(FATAL_ERROR "expected exit 130 and ${idir}/interrupted.ckp\n${shown}")
+  endif()
+  file(READ "${idir}/summary.json" isummary)
+  string(JSON signal GET "${isummary}" interrupted signal)
+  string(JSON isteps GET "${isummary}" steps)
+  if(NOT signal STREQUAL "SIGINT" OR NOT isteps EQUAL half)
+    message(FATAL_ERROR "summary: interrupted by ${signal} at step ${isteps}\n${shown}")
+  endif()
+  if(NOT err MATCHES "continue with: ([^\n]*)")
+    message(FATAL_ERROR "no restart command printed\n${shown}")
+  endif()
+  separate_arguments(command UNIX_COMMAND "${CMAKE_MATCH_1}")
+  execute_process(COMMAND ${command} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the printed restart command failed (${rc}): ${command}\n${err}")
+  endif()
+  file(READ "${idir}/${FINAL}" continued)
+  if(NOT whole STREQUAL continued)
+    message(FATAL_ERROR "${FINAL} after the interrupt differs from the uninterrupted run's")
+  endif()
+  file(READ "${idir}/summary.json" isummary)
+  string(JSON b GET "${isummary}" steps)
+  string(JSON gone ERROR_VARIABLE no_key GET "${isummary}" interrupted)
+  if(NOT a STREQUAL b OR NOT no_key)
+    message(FATAL_ERROR "after the interrupt: ${b} steps (${a} uninterrupted), interrupted: ${gone}")
+  endif()
+  message(STATUS "interrupted at step ${half} of ${a} and continued: bit for bit")
   return()
 endif()
 

@@ -4,7 +4,10 @@
 //   hvsph-run --list-schemes
 // Exit status: 0 on success; 2 on a bad option or scene file (every problem of the file is
 // printed, one a line, and nothing is run or written); 1 when the run fails (a run that fails
-// with a hvsph::SimulationFault writes its last good state to <output-dir>/last_good.vtu).
+// with a hvsph::SimulationFault writes its last good state to <output-dir>/last_good.vtu);
+// 128 + the signal (130 for Ctrl-C, 143 for SIGTERM) when a signal stopped it: the step was
+// finished, <output-dir>/interrupted.ckp and summary.json written and the command that
+// continues the run printed (a second signal stops at once).
 #include <CLI/CLI.hpp>
 
 #ifdef _OPENMP
@@ -20,9 +23,11 @@
 
 #include <hvsph/fault.hpp>
 #include <hvsph/io/vtk.hpp>
+#include <hvsph/version.hpp>
 
 #include "../fault_output.hpp"
 #include "build.hpp"
+#include "interrupt.hpp"
 #include "parse.hpp"
 #include "run.hpp"
 #include "schemes.hpp"
@@ -71,7 +76,9 @@ void list_schemes() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  runner::catch_interrupts();  // from the start: a Ctrl-C while the scene is checked is no crash
   CLI::App app{"hvsph-run: runs an hvsph scene file (docs/scene-files.md)"};
+  app.set_version_flag("--version", std::string("hvsph-run (hvsph ") + hvsph::version_string + ")");
   std::string scene_file;
   std::string output_dir;
   std::string restart;
@@ -139,6 +146,15 @@ int main(int argc, char** argv) {
     options.quiet = quiet;
     options.overwrite = overwrite;
     options.scheme = scheme->name();
+    // The same scene and options but --restart and --overwrite (a run continues in place).
+    std::string command = runner::shell_word(argv[0]) + " " + runner::shell_word(scene_file) +
+                          " --output-dir " + runner::shell_word(options.output_dir.string());
+    for (const char* name : {"--threads", "--coarsen", "--end-time"}) {
+      if (given(name))
+        command += std::string(" ") + name + " " + runner::shell_word(app[name]->as<std::string>());
+    }
+    if (quiet) command += " --quiet";
+    options.restart_command = command;
     runner::prepare_output_dir(scene, options);
   } catch (const runner::SceneError& e) {
     for (const runner::Issue& issue : e.issues()) std::cerr << issue.text() << "\n";
@@ -153,6 +169,11 @@ int main(int argc, char** argv) {
 #ifdef _OPENMP
   if (threads > 0) omp_set_num_threads(threads);
 #endif
+  if (runner::interrupted_by != 0) {
+    std::cerr << "hvsph-run: interrupted by " << runner::signal_name(runner::interrupted_by)
+              << " before the run started; nothing was written\n";
+    return 128 + runner::interrupted_by;
+  }
   try {
     if (!quiet) std::cerr << "hvsph-run: " << scene_file << " with " << scheme->type << "\n";
     return scheme->run(scene, options);

@@ -27,6 +27,7 @@
 
 #include "../cli_text.hpp"
 #include "build.hpp"
+#include "interrupt.hpp"
 #include "progress.hpp"
 #include "scene.hpp"
 
@@ -42,6 +43,9 @@ struct RunOptions {
   bool quiet = false;
   bool overwrite = false;
   std::string scheme;  //!< the name of the compiled scheme (schemes table)
+  //! The command line that continues the run from a checkpoint in output_dir, but for the
+  //! checkpoint's name (printed when the run is interrupted).
+  std::string restart_command;
 };
 
 //! A bad option or output directory found before the run starts: exit status 2.
@@ -193,17 +197,28 @@ inline std::vector<fs::path> outputs_of(const Scene& s, const fs::path& dir) {
     files.push_back(dir / detail::numbered("checkpoint", static_cast<int>(k), "ckp"));
     files.push_back(dir / detail::numbered("checkpoint", static_cast<int>(k), "json"));
   }
+  files.push_back(dir / "interrupted.ckp");
+  files.push_back(dir / "interrupted.ckp.json");
   return files;
 }
 
+//! Whether a restart continues in its own output directory (the checkpoint is in it): then the
+//! files it writes are its own run's, written anew from the checkpoint's time on.
+inline bool continues_in_place(const RunOptions& o) {
+  if (!o.restart || !fs::is_directory(o.output_dir)) return false;
+  std::error_code error;
+  return fs::equivalent(o.restart->parent_path().empty() ? fs::path(".") : o.restart->parent_path(),
+                        o.output_dir, error);
+}
+
 //! Creates the output directory, or throws UsageError when it holds a file the run would write
-//! and --overwrite is not given.
+//! and neither --overwrite is given nor the run continues there from its own checkpoint.
 inline void prepare_output_dir(const Scene& s, const RunOptions& o) {
   const fs::path& dir = o.output_dir;
   if (fs::exists(dir) && !fs::is_directory(dir)) {
     throw UsageError("--output-dir: '" + dir.string() + "' is not a directory");
   }
-  if (!o.overwrite) {
+  if (!o.overwrite && !continues_in_place(o)) {
     for (const fs::path& f : outputs_of(s, dir)) {
       if (fs::exists(f)) {
         throw UsageError("--output-dir: '" + f.string() +
@@ -329,74 +344,107 @@ int run_scene(const Scene& s, const RunOptions& o) {
     if (t <= restart_time && s.vtu && fs::exists(file)) series.add(t, file);
   }
 
+  // A checkpoint and the runner's state beside it (<file>.json): scheme, scene time, samples.
+  const auto write_runner_checkpoint = [&](const fs::path& file, double t, bool replace) {
+    hvsph::write_checkpoint(file, *solver, replace);
+    Json state{{"scheme", o.scheme},
+               {"time", t},
+               {"scene", fs::absolute(s.file).string()},
+               {"samples", Json::array()}};
+    for (const hvsph::CloudPoints& c : samples) {
+      state["samples"].push_back({{"time", c.time},
+                                  {"front", c.front},
+                                  {"centre", c.centre},
+                                  {"rear", c.rear},
+                                  {"projectile_centre", c.projectile_centre},
+                                  {"debris_centre", c.debris_centre},
+                                  {"projectile_velocity", c.projectile_velocity},
+                                  {"debris_velocity", c.debris_velocity},
+                                  {"debris_mass", c.debris_mass}});
+    }
+    fs::path sidecar = file;
+    sidecar += ".json";
+    detail::write_json(sidecar, state);
+  };
+
   const auto start = std::chrono::steady_clock::now();
+  const auto wall_time = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   Progress progress(o.quiet, std::max(restart_time, 0.0), s.end_time);
   const auto on_step = [&](const SolverT& sv, const hvsph::TimeStepInfo& info) {
     progress.update(sv.time() - origin, sv.steps(), info.dt);
+    stop_if_interrupted(sv.steps());
   };
-  if (!o.restart) {
-    if (impact) solver->run_until(origin);
-    write_output(0, 0.0);
-  }
-  for (const double t : stops) {
-    if (t <= restart_time) continue;
-    solver->run_until(origin + t, on_step);
-    if (std::find(sample_times.begin(), sample_times.end(), t) != sample_times.end()) {
-      samples.push_back(
-          hvsph::cloud_points(solver->particles(), t, plate_rear, projectile_material, definition));
+  // What every summary holds, an interrupted run's too.
+  const auto summary_of_run = [&] {
+    Json summary{{"scene", s.file.string()},
+                 {"scheme", o.scheme},
+                 {"dimension", s.dimension},
+                 {"interaction", s.scheme_name()},
+                 {"eos", s.eos()},
+                 {"end_time", s.end_time},
+                 {"time", solver->time() - origin},
+                 {"particles", particles},
+                 {"steps", solver->steps()},
+                 {"wall_time_s", wall_time()},
+                 {"restarted_from", o.restart ? Json(o.restart->string()) : Json(nullptr)},
+                 {"budgets", detail::budget_json(initial, solver->budget())}};
+    Json spacings = Json::array();
+    for (const BodySpec& b : s.bodies) spacings.push_back(b.spacing);
+    if (!s.bodies.empty()) summary["spacings"] = spacings;
+    return summary;
+  };
+  try {
+    if (!o.restart || restart_time < 0.0) {  // a restart from the flight has no snapshot 0 yet
+      if (impact) solver->run_until(origin, on_step);
+      write_output(0, 0.0);
     }
-    if (const int k = detail::index_of(s.output_times, t); k >= 0) {
-      write_output(k + 1, t);
-      char line[160];
-      std::snprintf(line, sizeof line, "t = %.6g: wrote output %d (step %zu, dt %.3g, %s)", t,
-                    k + 1, solver->steps(), solver->last_step().dt,
-                    hvsph::to_string(solver->last_step().limit));
-      progress.note(line);
-    }
-    if (const int k = detail::index_of(s.checkpoint_times, t); k >= 0) {
-      const fs::path file = dir / detail::numbered("checkpoint", k, "ckp");
-      hvsph::write_checkpoint(file, *solver, o.overwrite);
-      Json state{{"scheme", o.scheme},
-                 {"time", t},
-                 {"scene", fs::absolute(s.file).string()},
-                 {"samples", Json::array()}};
-      for (const hvsph::CloudPoints& c : samples) {
-        state["samples"].push_back({{"time", c.time},
-                                    {"front", c.front},
-                                    {"centre", c.centre},
-                                    {"rear", c.rear},
-                                    {"projectile_centre", c.projectile_centre},
-                                    {"debris_centre", c.debris_centre},
-                                    {"projectile_velocity", c.projectile_velocity},
-                                    {"debris_velocity", c.debris_velocity},
-                                    {"debris_mass", c.debris_mass}});
+    for (const double t : stops) {
+      if (t <= restart_time) continue;
+      solver->run_until(origin + t, on_step);
+      if (std::find(sample_times.begin(), sample_times.end(), t) != sample_times.end()) {
+        samples.push_back(hvsph::cloud_points(solver->particles(), t, plate_rear,
+                                              projectile_material, definition));
       }
-      fs::path sidecar = file;
-      sidecar += ".json";
-      detail::write_json(sidecar, state);
-      progress.note("t = " + hvsph::detail::to_text(t) + ": wrote checkpoint " + file.string());
+      if (const int k = detail::index_of(s.output_times, t); k >= 0) {
+        write_output(k + 1, t);
+        char line[160];
+        std::snprintf(line, sizeof line, "t = %.6g: wrote output %d (step %zu, dt %.3g, %s)", t,
+                      k + 1, solver->steps(), solver->last_step().dt,
+                      hvsph::to_string(solver->last_step().limit));
+        progress.note(line);
+      }
+      if (const int k = detail::index_of(s.checkpoint_times, t); k >= 0) {
+        const fs::path file = dir / detail::numbered("checkpoint", k, "ckp");
+        write_runner_checkpoint(file, t, o.overwrite || continues_in_place(o));
+        progress.note("t = " + hvsph::detail::to_text(t) + ": wrote checkpoint " + file.string());
+      }
     }
+  } catch (const Interrupted& stop) {
+    // The step is whole: keep it as a checkpoint (outputs_of lists it, so it replaces only a
+    // file that --overwrite or a restart in place allowed) and say how to go on.
+    const double t = solver->time() - origin;
+    const fs::path file = dir / "interrupted.ckp";
+    write_runner_checkpoint(file, t, true);
+    const std::string command = o.restart_command + " --restart " + shell_word(file.string());
+    Json summary = summary_of_run();
+    summary["interrupted"] = {{"signal", signal_name(stop.signal)},
+                              {"checkpoint", file.string()},
+                              {"restart_command", command}};
+    detail::write_json(dir / "summary.json", summary);
+    std::cerr << "hvsph-run: interrupted by " << signal_name(stop.signal)
+              << " at t = " << hvsph::detail::to_text(t) << " (step " << solver->steps()
+              << "); wrote " << file.string() << " and " << (dir / "summary.json").string()
+              << "\nhvsph-run: continue with: " << command << "\n";
+    return 128 + stop.signal;
   }
   progress.finish(solver->time() - origin, solver->steps(), solver->last_step().dt);
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall = wall_time();
 
   // The summary.
-  Json summary{{"scene", s.file.string()},
-               {"scheme", o.scheme},
-               {"dimension", s.dimension},
-               {"interaction", s.scheme_name()},
-               {"eos", s.eos()},
-               {"end_time", s.end_time},
-               {"time", solver->time() - origin},
-               {"particles", particles},
-               {"steps", solver->steps()},
-               {"wall_time_s", wall},
-               {"restarted_from", o.restart ? Json(o.restart->string()) : Json(nullptr)},
-               {"budgets", detail::budget_json(initial, solver->budget())}};
-  Json spacings = Json::array();
-  for (const BodySpec& b : s.bodies) spacings.push_back(b.spacing);
-  if (!s.bodies.empty()) summary["spacings"] = spacings;
+  Json summary = summary_of_run();
+  summary["wall_time_s"] = wall;
   if (impact) {
     const hvsph::CloudVelocities v = hvsph::cloud_velocities(samples);
     summary["impact"] = {
