@@ -7,9 +7,10 @@
 //! (docs/performance.md, "A busy machine"). Results do not depend on the thread count.
 //!
 //! Linux only: the load is the "procs_running" count of /proc/stat (proc(5)) less the running
-//! threads of this process (/proc/self/task/*/stat), sampled at most every `interval` between
-//! steps; the busy cores are the lower median of the last `window` samples. Elsewhere, or with
-//! OMP_DYNAMIC=false (OpenMP's "do not adjust the team"), the team is OpenMP's setting alone.
+//! threads of this process (/proc/self/task/*/stat), sampled between steps at most every
+//! `interval` (every `first_interval` for the first samples); the busy cores are the lower median
+//! of the last `window` samples. Elsewhere, or with OMP_DYNAMIC=false (OpenMP's "do not adjust the
+//! team"), the team is OpenMP's setting alone.
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -80,7 +81,9 @@ inline int free_core_team(int cores, int busy) { return std::max(1, cores - std:
 class LoadAwareTeam {
  public:
   static constexpr std::chrono::milliseconds interval{100};  //!< least time between samples
-  static constexpr int window = 5;                           //!< samples the median is of
+  //! ... until the first `window` are taken: a short run learns the load in its first steps.
+  static constexpr std::chrono::milliseconds first_interval{10};
+  static constexpr int window = 5;  //!< samples the median is of
 
   //! Off where OMP_DYNAMIC says false or /proc/stat cannot be read (then team_limit() stays
   //! without limit).
@@ -101,8 +104,9 @@ class LoadAwareTeam {
                                  .count();
     if (now < next_sample_ns_.load(std::memory_order_relaxed)) return;
     if (sampling_.test_and_set(std::memory_order_acquire)) return;
-    next_sample_ns_.store(now + std::chrono::nanoseconds(interval).count(),
-                          std::memory_order_relaxed);
+    next_sample_ns_.store(
+        now + std::chrono::nanoseconds(taken_ < window ? first_interval : interval).count(),
+        std::memory_order_relaxed);
     sample();
     sampling_.clear(std::memory_order_release);
   }
@@ -175,7 +179,8 @@ inline LoadAwareTeam& load_aware_team() {
 
 //! Whether the solver's parallel loops leave the cores that other processes keep busy (on by
 //! default where the load can be read: Linux, unless OMP_DYNAMIC=false); results are the same
-//! either way. Solver::step samples the load at most five times a second.
+//! either way. Solver::step samples the load at most ten times a second (every 10 ms over its first
+//! samples).
 inline void follow_machine_load(bool on) { detail::load_aware_team().enable(on); }
 inline bool follows_machine_load() { return detail::load_aware_team().enabled(); }
 
