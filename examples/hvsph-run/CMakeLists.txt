@@ -226,4 +226,7 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
 
   set_tests_properties(${hvsph_run_tests} PROPERTIES LABELS cli TIMEOUT 120
     ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+  # Two threads that stay two beside ctest's other tests (a fixed team, threads.hpp).
+  set_tests_properties(hvsph_run_cli_threads PROPERTIES
+    ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;OMP_DYNAMIC=false")
 endif()
