@@ -61,7 +61,8 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
     "tube-x0-outside@setup.x0: must be inside the domain (-12, 12), got 20"
     "syntax@syntax.json:4:13: JSON syntax error: parse error at line 4, column 13"
     "missing@missing.json: cannot open the scene file"
-    "overlap@bodies: add_body (Plate|must be outside the body (bodies must not overlap)"
+    "overlap@bodies: bodies[1] 'plate' overlaps bodies[0] 'projectile' (bodies must not overlap): bodies[0] 'projectile' has a particle at (z, r) = (0.1, 0.1), inside bodies[1] 'plate'"
+    "misspelled@bodies[1].spacng: unknown key (did you mean 'spacing'?)|got riemann-hybird-nc (did you mean 'riemann-hybrid-nc'?)"
     "integrator@solver.integrator: must be one of ssp_rk2, leapfrog, ssp_rk3, got rk4")
   foreach(entry IN LISTS hvsph_run_bad)
     string(FIND "${entry}" "@" at)
@@ -84,11 +85,26 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
       "-DEXPECT=non-positive or non-finite rho" -P ${hvsph_run_check})
   list(APPEND hvsph_run_tests hvsph_run_cli_fault_gas_sphere_vacuum)
 
+  # A directory given as the scene.
+  add_test(NAME hvsph_run_cli_bad_directory
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=bad
+      -DSCENE=${hvsph_scenes} -DDIR=${hvsph_run_out}/bad_directory
+      "-DEXPECT=${hvsph_scenes}: is a directory, not a scene file" -P ${hvsph_run_check})
+  list(APPEND hvsph_run_tests hvsph_run_cli_bad_directory)
+  # A Courant number above 1 runs (a run may be made to fail) but is never silent.
+  add_test(NAME hvsph_run_cli_courant_warning
+    COMMAND hvsph_run ${CMAKE_CURRENT_SOURCE_DIR}/test-scenes/courant-above-1.json --quiet
+      --coarsen 10 --end-time 0.05 --overwrite --output-dir ${hvsph_run_out}/courant_warning)
+  set_tests_properties(hvsph_run_cli_courant_warning PROPERTIES PASS_REGULAR_EXPRESSION
+    "warning: solver.courant 1.5 is above 1")
+  list(APPEND hvsph_run_tests hvsph_run_cli_courant_warning)
+
   # Bad options with a good scene, each "<name>@<arguments>@<text>".
   foreach(entry "restart_missing@--restart|/nonexistent/checkpoint_0000.ckp@--restart: '/nonexistent/checkpoint_0000.ckp' does not exist"
       "coarsen_0@--coarsen|0@--coarsen: must be > 0, got 0"
       "end_time_negative@--end-time|-1@--end-time: must be > 0, got -1"
-      "threads_0@--threads|0@--threads: must be >= 1, got 0")
+      "threads_0@--threads|0@--threads: must be >= 1, got 0"
+      "restart_sidecar@--restart|${CMAKE_CURRENT_SOURCE_DIR}/bad-restart/checkpoint_0000.ckp@checkpoint_0000.ckp.json' (the runner state beside the checkpoint): parse error at line 2")
     string(REPLACE "@" ";" fields "${entry}")
     list(GET fields 0 name)
     list(GET fields 1 arguments)

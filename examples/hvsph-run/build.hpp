@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -229,6 +230,12 @@ std::vector<E> make_materials(const Scene& s) {
 
 //! The particles of a scene in geometry D. Set-ups build their own (their material 0, and 1 for
 //! a tube's right side, renamed to the scene's materials); bodies are filled in their order.
+//! "bodies[k] 'name'", or "bodies[k]" for a body without a name.
+inline std::string body_label(const Scene& s, std::size_t k) {
+  const std::string& name = s.bodies[k].name;
+  return "bodies[" + std::to_string(k) + "]" + (name.empty() ? "" : " '" + name + "'");
+}
+
 template <class D>
 hvsph::Particles<D> build_particles(const Scene& s) {
   hvsph::Particles<D> p;
@@ -249,9 +256,11 @@ hvsph::Particles<D> build_particles(const Scene& s) {
     for (std::uint16_t& m : p.material) m = rename[m];
     return p;
   }
+  std::vector<std::size_t> starts;  // the first particle of each body
   for (std::size_t k = 0; k < s.bodies.size(); ++k) {
     const BodySpec& b = s.bodies[k];
     const std::size_t before = p.size();
+    starts.push_back(before);
     const double z = base_of(s, k);
     const auto material = static_cast<std::uint16_t>(b.material);
     if constexpr (std::is_same_v<D, hvsph::Line>) {
@@ -264,6 +273,17 @@ hvsph::Particles<D> build_particles(const Scene& s) {
       }
     } else {
       with_shape(b, [&](const auto& shape) {
+        // An earlier body's particle inside this one: say which bodies, by name, overlap.
+        for (std::size_t i = 0; i < before; ++i) {
+          if (shape.contains(p.x[i][0] - z, hvsph::detail::axis_distance<D>(p.x[i]))) {
+            const std::size_t j = static_cast<std::size_t>(
+                std::upper_bound(starts.begin(), starts.end(), i) - starts.begin() - 1);
+            throw std::invalid_argument(
+                body_label(s, k) + " overlaps " + body_label(s, j) +
+                " (bodies must not overlap): " + body_label(s, j) + " has a particle at " +
+                hvsph::detail::position_text<D>(p.x[i]) + ", inside " + body_label(s, k));
+          }
+        }
         hvsph::add_body(p,
                         hvsph::Body<std::decay_t<decltype(shape)>>{shape, z, b.density, b.velocity,
                                                                    b.energy, material},

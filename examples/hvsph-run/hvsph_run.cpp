@@ -1,7 +1,7 @@
 // hvsph-run: runs a scene file (docs/scene-files.md).
 //   hvsph-run SCENE_FILE [--output-dir DIR] [--restart CHECKPOINT] [--threads N] [--quiet]
 //             [--overwrite] [--coarsen F] [--end-time T]
-//   hvsph-run --list-schemes
+//   hvsph-run --list-schemes | --version
 // Exit status: 0 on success; 2 on a bad option or scene file (every problem of the file is
 // printed, one a line, and nothing is run or written); 1 when the run fails (a run that fails
 // with a hvsph::SimulationFault writes its last good state to <output-dir>/last_good.vtu);
@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -130,6 +131,11 @@ int main(int argc, char** argv) {
                             given("--end-time") ? std::optional(end_time) : std::nullopt);
     runner::check_buildable(scene);
     check_bodies(scene);
+    if (scene.courant > 1.0) {  // allowed (a run made to fail), but never what one means
+      std::cerr << "hvsph-run: warning: solver.courant " << hvsph::detail::to_text(scene.courant)
+                << " is above 1: a signal crosses more than a smoothing length in a step, and "
+                   "runs are unstable (the default is 0.3)\n";
+    }
     scheme = &runner::scheme_for(scene);
     options.output_dir = output_dir.empty() ? std::filesystem::path(scene_file).stem()
                                             : std::filesystem::path(output_dir);
@@ -140,6 +146,14 @@ int main(int argc, char** argv) {
         if (!std::filesystem::is_regular_file(f)) {
           throw runner::UsageError("--restart: '" + f.string() + "' does not exist");
         }
+      }
+      std::ifstream in(sidecar);
+      try {
+        (void)nlohmann::json::parse(in);
+      } catch (const nlohmann::json::exception& e) {
+        throw runner::UsageError(
+            "--restart: '" + sidecar.string() +
+            "' (the runner state beside the checkpoint): " + runner::detail::json_error_text(e));
       }
       options.restart = restart;
     }

@@ -16,6 +16,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -47,6 +48,14 @@ inline std::string shown(const Json& v) { return v.is_string() ? v.get<std::stri
 
 inline std::string number_text(double v) { return hvsph::detail::to_text(v); }
 
+//! nlohmann's text of a JSON error, without its "[json.exception.parse_error.101] " prefix.
+inline std::string json_error_text(const std::exception& e) {
+  const std::string what = e.what();
+  const std::size_t close = what.find("] ");
+  if (what.rfind("[json.exception.", 0) != 0 || close == std::string::npos) return what;
+  return what.substr(close + 2);
+}
+
 //! 1-based line and column of byte offset `byte` of `text`.
 inline std::pair<std::size_t, std::size_t> line_column(const std::string& text, std::size_t byte) {
   std::size_t line = 1, column = 1;
@@ -61,6 +70,40 @@ inline std::pair<std::size_t, std::size_t> line_column(const std::string& text, 
   return {line, column};
 }
 
+//! Levenshtein's edit distance between a and b (insertions, deletions, substitutions).
+inline std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+//! " (did you mean 'x'?)" for the one of `known` nearest to `word`, where it is near enough to
+//! be a slip (at most a third of the word's letters, and at least one, differ; a word of fewer
+//! than four letters is taken as meant); else "".
+inline std::string did_you_mean(const std::string& word, const std::vector<std::string>& known) {
+  if (word.size() < 4) return "";
+  std::size_t best = std::numeric_limits<std::size_t>::max();
+  const std::string* nearest = nullptr;
+  for (const std::string& k : known) {
+    const std::size_t d = edit_distance(word, k);
+    if (d < best) {
+      best = d;
+      nearest = &k;
+    }
+  }
+  if (nearest == nullptr || best > std::max<std::size_t>(1, word.size() / 3)) return "";
+  return " (did you mean '" + *nearest + "'?)";
+}
+
 //! Reads a scene's values, collecting one Issue per problem.
 class Reader {
  public:
@@ -73,7 +116,8 @@ class Reader {
                  const std::vector<std::string>& allowed) {
     for (const auto& item : object.items()) {
       if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end()) {
-        fail(path(where, item.key()), "unknown key (expected one of: " + join(allowed) + ")");
+        fail(path(where, item.key()), "unknown key" + did_you_mean(item.key(), allowed) +
+                                          " (expected one of: " + join(allowed) + ")");
       }
     }
   }
@@ -158,7 +202,9 @@ class Reader {
     if (v == nullptr) return fallback;
     if (!v->is_string() ||
         std::find(choices.begin(), choices.end(), v->get<std::string>()) == choices.end()) {
-      fail(path(where, key), "must be one of " + join(choices) + ", got " + shown(*v));
+      fail(path(where, key),
+           "must be one of " + join(choices) + ", got " + shown(*v) +
+               (v->is_string() ? did_you_mean(v->get<std::string>(), choices) : ""));
       return fallback;
     }
     return v->get<std::string>();
@@ -169,7 +215,7 @@ class Reader {
                             double end, std::optional<int>& count) {
     const Json* v = find(o, where, key, false);
     std::vector<double> out;
-    if (v == nullptr) return out;
+    if (v == nullptr || !(end > 0.0)) return out;  // a bad end_time is an issue of its own
     const std::string at = path(where, key);
     if (v->is_object()) {
       only_keys(*v, at, {"count"});
@@ -245,6 +291,10 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file = {
 
 //! The scene in `file`; throws SceneError (a file that cannot be read is one issue too).
 inline Scene read_scene(const std::filesystem::path& file) {
+  std::error_code error;
+  if (std::filesystem::is_directory(file, error)) {
+    throw SceneError(std::vector<Issue>{{file.string(), "is a directory, not a scene file"}});
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw SceneError(std::vector<Issue>{{file.string(), "cannot open the scene file"}});
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -257,14 +307,9 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
     doc = Json::parse(text);
   } catch (const Json::parse_error& e) {
     const auto [line, column] = detail::line_column(text, e.byte == 0 ? 0 : e.byte - 1);
-    std::string what = e.what();
-    // nlohmann's text, without its "[json.exception.parse_error.101] " prefix.
-    if (const std::size_t close = what.find("] "); close != std::string::npos) {
-      what = what.substr(close + 2);
-    }
     throw SceneError(std::vector<Issue>{
         {file.string() + ":" + std::to_string(line) + ":" + std::to_string(column),
-         "JSON syntax error: " + what}});
+         "JSON syntax error: " + detail::json_error_text(e)}});
   }
   detail::Reader r;
   Scene s;

@@ -28,6 +28,7 @@
 #include "../cli_text.hpp"
 #include "build.hpp"
 #include "interrupt.hpp"
+#include "parse.hpp"
 #include "progress.hpp"
 #include "scene.hpp"
 
@@ -280,7 +281,9 @@ int run_scene(const Scene& s, const RunOptions& o) {
       try {
         state = Json::parse(in);
       } catch (const Json::exception& e) {
-        throw UsageError("--restart: '" + sidecar.string() + "': " + e.what());
+        throw UsageError(
+            "--restart: '" + sidecar.string() +
+            "' (the runner state beside the checkpoint): " + detail::json_error_text(e));
       }
     }
     try {
@@ -304,7 +307,8 @@ int run_scene(const Scene& s, const RunOptions& o) {
         samples.push_back(c);
       }
     } catch (const Json::exception& e) {
-      throw UsageError("--restart: '" + sidecar.string() + "': " + e.what());
+      throw UsageError("--restart: '" + sidecar.string() +
+                       "' (the runner state beside the checkpoint): " + detail::json_error_text(e));
     }
     hvsph::Checkpoint<D> checkpoint;
     try {
