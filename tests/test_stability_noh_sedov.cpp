@@ -35,6 +35,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <hvsph/analysis/blast_profile.hpp>
 #include <hvsph/analysis/conservation.hpp>
 #include <hvsph/dimension/axisymmetric.hpp>
 #include <hvsph/dimension/cartesian.hpp>
@@ -84,44 +85,6 @@ struct Outcome {
   std::size_t particles = 0, steps = 0;
   double wall_seconds = 0.0;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
-//! Median density in radial bins [k w, (k + 1) w) of the (radius, ρ) samples.
-std::vector<double> binned_median(const std::vector<double>& r, const std::vector<double>& rho,
-                                  double width, int bins) {
-  std::vector<std::vector<double>> in(static_cast<std::size_t>(bins));
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    const int k = static_cast<int>(r[i] / width);
-    if (k >= 0 && k < bins) in[static_cast<std::size_t>(k)].push_back(rho[i]);
-  }
-  std::vector<double> out;
-  for (auto& b : in) out.push_back(median(b));
-  return out;
-}
-
-//! The first radius beyond `from` where the binned profile falls through `level` (linear
-//! interpolation between the centres of the non-empty bins); NaN if it never does.
-double crossing_down(const std::vector<double>& profile, double width, double from, double level) {
-  std::vector<double> r, q;
-  for (std::size_t k = 0; k < profile.size(); ++k) {
-    if (std::isnan(profile[k])) continue;
-    r.push_back((static_cast<double>(k) + 0.5) * width);
-    q.push_back(profile[k]);
-  }
-  for (std::size_t k = 1; k < r.size(); ++k) {
-    if (r[k] < from) continue;
-    if (q[k - 1] >= level && q[k] < level) {
-      return r[k - 1] + (q[k - 1] - level) / (q[k - 1] - q[k]) * (r[k] - r[k - 1]);
-    }
-  }
-  return std::numeric_limits<double>::quiet_NaN();
-}
 
 //! Runs the solver to t_end on one thread, checking every step (see the file comment).
 template <class D, class I>
@@ -190,44 +153,11 @@ Outcome run_noh(bool held_ends = true, double spacing = 0.0) {
   std::unique_ptr<GasSolver<D, I>> owner;
   Outcome o = run_checked<D, I>(noh.template build<D>(), noh.eos(), noh.end_time, solver, owner);
   if (o.faulted) return o;
-  const int d = noh_dims<D>();
-  const hvsph::Particles<D>& p = solver->particles();
-  std::vector<double> r, rho, band;
-  std::vector<std::size_t> window;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    double radius = 0.0;
-    if constexpr (std::is_same_v<D, Axisymmetric>) {
-      if (std::abs(p.x[i][0] - noh.axial_middle()) > 0.1) continue;
-      radius = p.x[i][1];
-    } else {
-      radius = p.x[i].norm();
-    }
-    r.push_back(radius);
-    rho.push_back(p.rho[i]);
-    if (radius > 0.05 && radius < 0.15) band.push_back(p.rho[i]);
-    window.push_back(i);
-  }
-  o.post_rho = median(band);
-  const double width = std::is_same_v<D, Space> ? 0.025 : 0.01;
-  const std::vector<double> profile = binned_median(r, rho, width, static_cast<int>(0.6 / width));
-  // half-way between the measured inside value and the exact one just ahead of the shock
-  const double level =
-      0.5 * (o.post_rho + noh.pre_shock_density(d, noh.shock_radius(), noh.end_time));
-  o.shock = crossing_down(profile, width, 0.1, level);
-  // Wall heating: the innermost particles, one lattice row's worth: the 2 nearest x = 0 (1D),
-  // the 5 rings nearest the axis in the window (its 5 layers in z, RZ), the 8 nearest the
-  // centre (3D, the lattice's first shell).
-  const std::size_t n_wall = d == 1 ? 2 : (d == 2 ? 5 : 8);
-  std::vector<std::size_t> order(r.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return r[a] < r[b]; });
-  double sum_rho = 0.0, sum_e = 0.0;
-  for (std::size_t k = 0; k < n_wall && k < order.size(); ++k) {
-    sum_rho += p.rho[window[order[k]]];
-    sum_e += p.e[window[order[k]]];
-  }
-  o.wall_rho = sum_rho / static_cast<double>(n_wall);
-  o.wall_e = sum_e / static_cast<double>(n_wall);
+  const hvsph::NohMeasurement m = hvsph::measure_noh(noh, solver->particles());
+  o.post_rho = m.post_shock_density;
+  o.shock = m.shock_radius;
+  o.wall_rho = m.wall_density;
+  o.wall_e = m.wall_energy;
   return o;
 }
 
@@ -238,32 +168,13 @@ Outcome run_sedov(const hvsph::SedovBlast& sedov, double eta = 0.0, double bins_
   Outcome o =
       run_checked<D, I>(sedov.template build<D>(), sedov.eos(), sedov.end_time, solver, owner, eta);
   if (o.faulted) return o;
-  const hvsph::Particles<D>& p = solver->particles();
-  std::vector<double> r, rho;
-  double kinetic = 0.0, total = 0.0, inner = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    r.push_back(p.x[i].norm());
-    rho.push_back(p.rho[i]);
-    const double ek = 0.5 * p.m[i] * p.v[i].squaredNorm(), energy = ek + p.m[i] * p.e[i];
-    kinetic += ek;
-    total += energy;
-    if (r.back() < 0.5 * sedov.shock_radius()) inner += energy;
-  }
-  o.kinetic_share = kinetic / total;
-  o.inner_share = inner / total;
-  const double width = sedov.spacing / bins_per_spacing;
-  const std::vector<double> profile =
-      binned_median(r, rho, width, static_cast<int>(sedov.extent / width));
-  std::size_t peak = 0;
-  for (std::size_t k = 0; k < profile.size(); ++k) {
-    if (!std::isnan(profile[k]) && (std::isnan(profile[peak]) || profile[k] > profile[peak])) {
-      peak = k;
-    }
-  }
-  o.peak_rho = profile[peak];
-  o.peak_radius = (static_cast<double>(peak) + 0.5) * width;
-  o.shock = crossing_down(profile, width, (static_cast<double>(peak) + 0.5) * width,
-                          0.5 * (o.peak_rho + sedov.density));
+  const hvsph::SedovMeasurement m =
+      hvsph::measure_sedov(sedov, solver->particles(), bins_per_spacing);
+  o.kinetic_share = m.kinetic_share;
+  o.inner_share = m.inner_share;
+  o.peak_rho = m.peak_density;
+  o.peak_radius = m.peak_radius;
+  o.shock = m.shock_radius;
   return o;
 }
 

@@ -216,13 +216,14 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
       -DDIR=${hvsph_run_out}/sedov-rz-no-heat-flux "-DARGS=--coarsen|4|--end-time|0.02"
       -P ${hvsph_run_check})
   list(APPEND hvsph_run_tests hvsph_run_cli_sedov-rz-no-heat-flux)
-  # Sedov in RZ with riemann-sum, to its end time at spacing 0.02 (1800 rings, about 2 s).
+  # Sedov in RZ with riemann-sum, to its end time at spacing 0.02 (1800 rings, about 2 s): the
+  # summary's measured shock radius within 3 % of the exact one (measured: +1.7 %).
   add_test(NAME hvsph_run_cli_sedov-rz-riemann-sum
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=setup -DKEY=sedov
       "-DSCHEME=rz riemann-sum ideal-gas"
       -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/test-scenes/sedov-rz-riemann-sum.json
       -DDIR=${hvsph_run_out}/sedov-rz-riemann-sum "-DARGS=--coarsen|2"
-      -P ${hvsph_run_check})
+      -DRADIUS_TOLERANCE=0.03 -P ${hvsph_run_check})
   list(APPEND hvsph_run_tests hvsph_run_cli_sedov-rz-riemann-sum)
 
   # VTK (python3-vtk9) opens every output file of runs that wrote .vtu, .pvd, .csv and .json;

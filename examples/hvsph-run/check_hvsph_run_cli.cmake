@@ -14,8 +14,9 @@
 # fault:    the run blows up: exit 1, stderr names the step, the particle and every text of
 #           -DEXPECT=<t1|t2|...>; DIR/last_good.vtu holds the last good state, no summary.json.
 # setup:    the scene (ARGS) runs with the compiled scheme -DSCHEME=<name>; the summary has
-#           -DKEY=<sedov|noh> with its exact values, the mass budget holds to 1e-12 and every
-#           snapshot of the series exists.
+#           -DKEY=<sedov|noh> with its exact and measured values (the measured shock radius
+#           within -DRADIUS_TOLERANCE=<fraction> of the exact one where given), the mass budget
+#           holds to 1e-12 and every snapshot of the series exists.
 set(CHECK_NAME check_hvsph_run_cli)
 set(REQUIRED_VARS PROGRAM MODE SCENE DIR)
 include(${CMAKE_CURRENT_LIST_DIR}/../cli_check_common.cmake)
@@ -208,6 +209,17 @@ if(MODE STREQUAL "setup")
   endif()
   if(error GREATER 1e-12)
     message(FATAL_ERROR "mass changed by ${error}")
+  endif()
+  string(JSON measured TYPE "${summary}" ${KEY} shock_radius)
+  if(NOT measured MATCHES "NUMBER|NULL")
+    message(FATAL_ERROR "the summary's ${KEY} has no measured shock_radius")
+  endif()
+  if(DEFINED RADIUS_TOLERANCE)
+    string(JSON off GET "${summary}" ${KEY} shock_radius_relative_error)
+    message(STATUS "${KEY}: measured shock radius off the exact one by ${off}")
+    if(off GREATER RADIUS_TOLERANCE OR off LESS -${RADIUS_TOLERANCE})
+      message(FATAL_ERROR "the measured shock radius is off by ${off}, more than ${RADIUS_TOLERANCE}")
+    endif()
   endif()
   file(READ "${DIR}/snapshots.pvd" pvd)
   string(REGEX MATCHALL "file=\"[^\"]+\"" entries "${pvd}")

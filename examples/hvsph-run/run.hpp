@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include <hvsph/analysis/blast_profile.hpp>
 #include <hvsph/analysis/conservation.hpp>
 #include <hvsph/analysis/debris_cloud.hpp>
 #include <hvsph/fault.hpp>
@@ -80,7 +81,11 @@ Json budget_json(const hvsph::Budget<D>& before, const hvsph::Budget<D>& after) 
             {"final", after.mass},
             {"relative_error", number_json(hvsph::relative_change(before.mass, after.mass))}}},
           {"momentum",
-           {{"initial", vector_json(before.momentum)}, {"final", vector_json(after.momentum)}}},
+           {{"initial", vector_json(before.momentum)},
+            {"final", vector_json(after.momentum)},
+            // RZ: (p_z, p_r); only p_z is conserved (the rings' radial momenta do not cancel)
+            {"conserved",
+             std::is_same_v<D, hvsph::Axisymmetric> ? "axial component only" : "every component"}}},
           {"total_energy",
            {{"initial", before.total_energy()},
             {"final", after.total_energy()},
@@ -383,6 +388,9 @@ int run_scene(const Scene& s, const RunOptions& o) {
   // What every summary holds, an interrupted run's too.
   const auto summary_of_run = [&] {
     Json summary{{"scene", s.file.string()},
+                 {"units",
+                  "the scene's own: the library materials' are mm, us, km/s, g/cm3, GPa (so "
+                  "time and end_time in us); Sedov's and Noh's set-ups are dimensionless"},
                  {"scheme", o.scheme},
                  {"dimension", s.dimension},
                  {"interaction", s.scheme_name()},
@@ -492,15 +500,37 @@ int run_scene(const Scene& s, const RunOptions& o) {
   }
   if (s.setup && s.setup->type == "sedov") {
     const hvsph::SedovBlast b = sedov_of(s);
-    summary["sedov"] = {{"shock_radius_exact", b.shock_radius()},
-                        {"post_shock_density_exact", b.post_shock_density()}};
+    const hvsph::SedovMeasurement m = hvsph::measure_sedov(b, solver->particles());
+    summary["sedov"] = {{"shock_radius", detail::number_json(m.shock_radius)},
+                        {"shock_radius_exact", b.shock_radius()},
+                        {"shock_radius_relative_error",
+                         detail::number_json(m.shock_radius / b.shock_radius() - 1.0)},
+                        {"peak_density", detail::number_json(m.peak_density)},
+                        {"peak_radius", detail::number_json(m.peak_radius)},
+                        {"post_shock_density_exact", b.post_shock_density()},
+                        {"definitions",
+                         "hvsph/analysis/blast_profile.hpp, measure_sedov: the median density "
+                         "in bins of spacing/2; the shock where it falls half-way from its peak "
+                         "to the ambient density"}};
   }
   if (s.setup && s.setup->type == "noh") {
     const hvsph::NohImplosion n = noh_of(s);
     const int d = s.dimension == "1d" ? 1 : (s.dimension == "rz" ? 2 : 3);
-    summary["noh"] = {{"shock_radius_exact", n.shock_radius()},
+    const hvsph::NohMeasurement m = hvsph::measure_noh(n, solver->particles());
+    summary["noh"] = {{"shock_radius", detail::number_json(m.shock_radius)},
+                      {"shock_radius_exact", n.shock_radius()},
+                      {"shock_radius_relative_error",
+                       detail::number_json(m.shock_radius / n.shock_radius() - 1.0)},
+                      {"post_shock_density", detail::number_json(m.post_shock_density)},
                       {"post_shock_density_exact", n.post_shock_density(d)},
-                      {"post_shock_energy_exact", n.post_shock_energy()}};
+                      {"wall_density", detail::number_json(m.wall_density)},
+                      {"wall_energy", detail::number_json(m.wall_energy)},
+                      {"post_shock_energy_exact", n.post_shock_energy()},
+                      {"definitions",
+                       "hvsph/analysis/blast_profile.hpp, measure_noh: the median density over "
+                       "(r_s/4, 3 r_s/4) of the exact shock radius r_s, the shock where the "
+                       "binned profile falls half-way to the exact density ahead of it, the "
+                       "wall the innermost particles"}};
   }
   detail::write_json(dir / "summary.json", summary);
   if (!o.quiet) {

@@ -31,6 +31,7 @@
 #include "hvsph/material/library.hpp"
 #include "hvsph/analysis/hugoniot.hpp"
 #include "hvsph/analysis/debris_cloud.hpp"
+#include "hvsph/analysis/blast_profile.hpp"
 #include "hvsph/scene/plate_impact.hpp"
 #include "hvsph/scene/debris_cloud.hpp"
 #include "hvsph/scene/shock_tube.hpp"
