@@ -44,7 +44,8 @@ endmacro()
 
 # After run_program(): the run blew up, exit 1 with the step, the particle, the time-step limits,
 # the last good state's file and each of the texts given on stderr; dir/last_good.vtu is a
-# complete VTK file and no summary.json was written.
+# complete VTK file, and no summary.json was written (with FAULT_SUMMARY set: one whose `failed`
+# names the step).
 macro(expect_fault _fault_dir)
   if(NOT rc EQUAL 1)
     message(FATAL_ERROR "expected exit 1 for a run that blows up, got ${rc}\n${shown}")
@@ -55,8 +56,20 @@ macro(expect_fault _fault_dir)
       message(FATAL_ERROR "stderr lacks '${_text}':\n${shown}")
     endif()
   endforeach()
-  if(NOT EXISTS "${_fault_dir}/last_good.vtu" OR EXISTS "${_fault_dir}/summary.json")
-    message(FATAL_ERROR "expected ${_fault_dir}/last_good.vtu and no summary.json:\n${shown}")
+  if(FAULT_SUMMARY)  # hvsph-run: a summary that says the run failed
+    if(NOT EXISTS "${_fault_dir}/summary.json")
+      message(FATAL_ERROR "expected ${_fault_dir}/summary.json of the failed run:\n${shown}")
+    endif()
+    file(READ "${_fault_dir}/summary.json" _summary)
+    string(JSON _step ERROR_VARIABLE _no_failed GET "${_summary}" failed step)
+    if(_no_failed)
+      message(FATAL_ERROR "${_fault_dir}/summary.json does not say the run failed:\n${_summary}")
+    endif()
+  elseif(EXISTS "${_fault_dir}/summary.json")
+    message(FATAL_ERROR "expected no summary.json:\n${shown}")
+  endif()
+  if(NOT EXISTS "${_fault_dir}/last_good.vtu")
+    message(FATAL_ERROR "expected ${_fault_dir}/last_good.vtu:\n${shown}")
   endif()
   file(READ "${_fault_dir}/last_good.vtu" _vtu)
   string(FIND "${_vtu}" "</VTKFile>" at)

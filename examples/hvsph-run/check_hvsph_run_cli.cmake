@@ -12,7 +12,8 @@
 # threads:  the scene (ARGS) with --threads 1, then --threads 2: the same FINAL snapshot.
 # existing: a second run into DIR exits 2 and leaves summary.json as it was.
 # fault:    the run blows up: exit 1, stderr names the step, the particle and every text of
-#           -DEXPECT=<t1|t2|...>; DIR/last_good.vtu holds the last good state, no summary.json.
+#           -DEXPECT=<t1|t2|...>; DIR/last_good.vtu holds the last good state, summary.json
+#           says the run failed and where.
 # setup:    the scene (ARGS) runs with the compiled scheme -DSCHEME=<name>; the summary has
 #           -DKEY=<sedov|noh> with its exact and measured values (the measured shock radius
 #           within -DRADIUS_TOLERANCE=<fraction> of the exact one where given), the mass budget
@@ -37,6 +38,7 @@ endif()
 if(MODE STREQUAL "fault")
   run_program("${SCENE}" --quiet --output-dir "${DIR}")
   string(REPLACE "|" ";" expected "${EXPECT}")
+  set(FAULT_SUMMARY ON)
   expect_fault("${DIR}" ${expected})
   message(STATUS "${err}")
   return()

@@ -433,6 +433,20 @@ int run_scene(const Scene& s, const RunOptions& o) {
         progress.note("t = " + hvsph::detail::to_text(t) + ": wrote checkpoint " + file.string());
       }
     }
+  } catch (const hvsph::SimulationFault& fault) {
+    // The run blew up: a summary that says where, then on to the caller, which writes the last
+    // good state. Its budgets are of the faulty state (non-finite values are null).
+    Json summary = summary_of_run();
+    const hvsph::FaultDetails& where = fault.details();
+    summary["failed"] = {{"message", fault.what()},
+                         {"step", where.step},
+                         {"time", where.time - origin},
+                         {"particle_id", where.particle},
+                         {"field", where.field},
+                         {"value", detail::number_json(where.value)},
+                         {"last_good_state", (dir / "last_good.vtu").string()}};
+    detail::write_json(dir / "summary.json", summary);
+    throw;
   } catch (const Interrupted& stop) {
     // The step is whole: keep it as a checkpoint (outputs_of lists it, so it replaces only a
     // file that --overwrite or a restart in place allowed) and say how to go on.
