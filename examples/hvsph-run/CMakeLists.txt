@@ -85,6 +85,13 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
       "-DEXPECT=non-positive or non-finite rho" -P ${hvsph_run_check})
   list(APPEND hvsph_run_tests hvsph_run_cli_fault_gas_sphere_vacuum)
 
+  # --dry-run on the 3D Sedov scene, coarsened (its extent grown to hold the blast, and said
+  # so): the estimates, and nothing written.
+  add_test(NAME hvsph_run_cli_dry_run
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=dry
+      -DSCENE=${hvsph_scenes}/sedov-3d.json -DDIR=${hvsph_run_out}/dry_run "-DARGS=--coarsen|2"
+      "-DEXPECT=--coarsen 2: setup.extent grown from 0.6 to" -P ${hvsph_run_check})
+  list(APPEND hvsph_run_tests hvsph_run_cli_dry_run)
   # A directory given as the scene.
   add_test(NAME hvsph_run_cli_bad_directory
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=bad
@@ -104,6 +111,7 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
       "coarsen_0@--coarsen|0@--coarsen: must be > 0, got 0"
       "end_time_negative@--end-time|-1@--end-time: must be > 0, got -1"
       "threads_0@--threads|0@--threads: must be >= 1, got 0"
+      "coarsen_8@--coarsen|8@bodies[1]: Plate: thickness must be >= spacing 1.6, got 0.8 (with --coarsen 8: every spacing is 8 times the scene's)"
       "restart_sidecar@--restart|${CMAKE_CURRENT_SOURCE_DIR}/bad-restart/checkpoint_0000.ckp@checkpoint_0000.ckp.json' (the runner state beside the checkpoint): parse error at line 2")
     string(REPLACE "@" ";" fields "${entry}")
     list(GET fields 0 name)

@@ -41,36 +41,6 @@ inline hvsph::SolverSettings settings_of(const Scene& s) {
   return out;
 }
 
-//! --coarsen F: every spacing times F (and Sedov's deposit radius; a shock tube: its particle
-//! count over F, at least 20). --end-time T: the end time; times given as {"count": N} are
-//! spread over the new end time, listed times beyond T are dropped (T is always an output time).
-inline void apply_overrides(Scene& s, std::optional<double> coarsen,
-                            std::optional<double> end_time) {
-  if (coarsen) {
-    for (BodySpec& b : s.bodies) b.spacing *= *coarsen;
-    if (s.setup) {
-      s.setup->spacing *= *coarsen;
-      s.setup->deposit_radius *= *coarsen;
-      s.setup->particles =
-          std::max(20, static_cast<int>(std::lround(s.setup->particles / *coarsen)));
-    }
-  }
-  if (end_time) {
-    const double t = *end_time;
-    const auto respread = [t](std::vector<double>& times, const std::optional<int>& count) {
-      if (count) {
-        times = detail::evenly_spaced(t, *count);
-      } else {
-        std::erase_if(times, [t](double x) { return x > t; });
-      }
-    };
-    respread(s.output_times, s.output_count);
-    respread(s.checkpoint_times, s.checkpoint_count);
-    if (s.output_times.empty() || s.output_times.back() != t) s.output_times.push_back(t);
-    s.end_time = t;
-  }
-}
-
 //! The debris-cloud description of an impact scene (projectile and target sizes, spacing,
 //! velocity, end time), whose cloud_point_definition() the summary uses.
 inline hvsph::DebrisCloud debris_cloud_of(const Scene& s) {
@@ -156,6 +126,55 @@ inline hvsph::NohImplosion noh_of(const Scene& s) {
   return n;
 }
 
+//! --coarsen F: every spacing times F (and Sedov's deposit radius; a shock tube: its particle
+//! count over F, at least 20). --end-time T: the end time; times given as {"count": N} are
+//! spread over the new end time, listed times beyond T are dropped (T is always an output time).
+//! Returns a note for each other thing it changed (a Sedov or Noh set-up's extent, grown).
+inline std::vector<std::string> apply_overrides(Scene& s, std::optional<double> coarsen,
+                                                std::optional<double> end_time) {
+  std::vector<std::string> notes;
+  if (coarsen) {
+    s.coarsen = *coarsen;
+    for (BodySpec& b : s.bodies) b.spacing *= *coarsen;
+    if (s.setup) {
+      s.setup->spacing *= *coarsen;
+      s.setup->deposit_radius *= *coarsen;
+      s.setup->particles =
+          std::max(20, static_cast<int>(std::lround(s.setup->particles / *coarsen)));
+    }
+  }
+  if (end_time) {
+    const double t = *end_time;
+    const auto respread = [t](std::vector<double>& times, const std::optional<int>& count) {
+      if (count) {
+        times = detail::evenly_spaced(t, *count);
+      } else {
+        std::erase_if(times, [t](double x) { return x > t; });
+      }
+    };
+    respread(s.output_times, s.output_count);
+    respread(s.checkpoint_times, s.checkpoint_count);
+    if (s.output_times.empty() || s.output_times.back() != t) s.output_times.push_back(t);
+    s.end_time = t;
+  }
+  // A coarser lattice needs room: a Sedov or Noh set-up's extent grows to what its checks ask
+  // (Sedov: beyond the shock by more than 4 spacings; Noh: at least 4 spacings), one spacing
+  // more; bodies keep their sizes (a plate thinner than the spacing stays an error).
+  if (coarsen && s.setup && (s.setup->type == "sedov" || s.setup->type == "noh")) {
+    SetupSpec& u = *s.setup;
+    const bool sedov = u.type == "sedov";
+    const double least = sedov ? sedov_of(s).shock_radius() + 4.0 * u.spacing : 4.0 * u.spacing;
+    if (sedov ? !(u.extent > least) : !(u.extent >= least)) {
+      const double grown = least + u.spacing;
+      notes.push_back("--coarsen " + hvsph::detail::to_text(*coarsen) +
+                      ": setup.extent grown from " + hvsph::detail::to_text(u.extent) + " to " +
+                      hvsph::detail::to_text(grown) + " to hold the set-up on the coarser lattice");
+      u.extent = grown;
+    }
+  }
+  return notes;
+}
+
 //! Calls f(shape) with the library shape of a body (rz, 3d).
 template <class F>
 void with_shape(const BodySpec& b, F&& f) {
@@ -172,11 +191,17 @@ void with_shape(const BodySpec& b, F&& f) {
 //! SceneError with all of them.
 inline void check_buildable(const Scene& s) {
   std::vector<Issue> issues;
+  // the spacings a message quotes are the scene's times --coarsen's factor: say so
+  const std::string coarsened = s.coarsen == 1.0
+                                    ? ""
+                                    : " (with --coarsen " + hvsph::detail::to_text(s.coarsen) +
+                                          ": every spacing is " +
+                                          hvsph::detail::to_text(s.coarsen) + " times the scene's)";
   const auto check = [&](const std::string& where, auto&& f) {
     try {
       f();
     } catch (const std::invalid_argument& e) {
-      issues.push_back({where, e.what()});
+      issues.push_back({where, std::string(e.what()) + coarsened});
     }
   };
   for (std::size_t k = 0; k < s.bodies.size(); ++k) {
@@ -228,14 +253,14 @@ std::vector<E> make_materials(const Scene& s) {
   return out;
 }
 
-//! The particles of a scene in geometry D. Set-ups build their own (their material 0, and 1 for
-//! a tube's right side, renamed to the scene's materials); bodies are filled in their order.
 //! "bodies[k] 'name'", or "bodies[k]" for a body without a name.
 inline std::string body_label(const Scene& s, std::size_t k) {
   const std::string& name = s.bodies[k].name;
   return "bodies[" + std::to_string(k) + "]" + (name.empty() ? "" : " '" + name + "'");
 }
 
+//! The particles of a scene in geometry D. Set-ups build their own (their material 0, and 1 for
+//! a tube's right side, renamed to the scene's materials); bodies are filled in their order.
 template <class D>
 hvsph::Particles<D> build_particles(const Scene& s) {
   hvsph::Particles<D> p;

@@ -11,6 +11,8 @@
 #           continued with the command it prints, in its own directory.
 # threads:  the scene (ARGS) with --threads 1, then --threads 2: the same FINAL snapshot.
 # existing: a second run into DIR exits 2 and leaves summary.json as it was.
+# dry:      --dry-run (ARGS): exit 0, the estimates on stdout, DIR not created, -DEXPECT=<text>
+#           on stderr where given.
 # fault:    the run blows up: exit 1, stderr names the step, the particle and every text of
 #           -DEXPECT=<t1|t2|...>; DIR/last_good.vtu holds the last good state, summary.json
 #           says the run failed and where.
@@ -32,6 +34,25 @@ if(MODE STREQUAL "bad")
     message(FATAL_ERROR "a rejected scene created ${DIR}\n${shown}")
   endif()
   message(STATUS "${err}")
+  return()
+endif()
+
+if(MODE STREQUAL "dry")
+  run_program("${SCENE}" --dry-run --output-dir "${DIR}")
+  foreach(text "dry run: [0-9]+ particles, [0-9.]+ [kM]B in the solver"
+      "about [0-9]+ steps to the end" "s a step on [0-9]+ threads, so about"
+      "snapshots of about [0-9.]+ [kM]B each" "nothing was run or written")
+    if(NOT rc EQUAL 0 OR NOT out MATCHES "${text}")
+      message(FATAL_ERROR "expected exit 0 and '${text}' on stdout\n${shown}")
+    endif()
+  endforeach()
+  if(EXISTS "${DIR}")
+    message(FATAL_ERROR "a dry run created ${DIR}\n${shown}")
+  endif()
+  if(DEFINED EXPECT AND NOT err MATCHES "${EXPECT}")
+    message(FATAL_ERROR "stderr lacks '${EXPECT}'\n${shown}")
+  endif()
+  message(STATUS "${out}")
   return()
 endif()
 

@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
   std::string restart;
   int threads = 0;
   double coarsen = 1.0, end_time = 0.0;
-  bool quiet = false, overwrite = false, list = false;
+  bool quiet = false, overwrite = false, list = false, dry_run = false;
   app.add_option("SCENE_FILE", scene_file, "The scene (JSON)")->type_name("FILE");
   app.add_option("--output-dir", output_dir,
                  "Directory of the outputs (default: the scene file's name without .json)")
@@ -99,6 +99,9 @@ int main(int argc, char** argv) {
   app.add_option("--end-time", end_time, "Stop at T instead of the scene's end_time")
       ->type_name("T");
   app.add_flag("--quiet", quiet, "No progress on stderr");
+  app.add_flag("--dry-run", dry_run,
+               "Print the particles, memory, time step and estimates of the steps, wall time and "
+               "output size (three steps are taken to time one); run nothing, write nothing");
   app.add_flag("--overwrite", overwrite, "Allow replacing files in --output-dir");
   app.add_flag("--list-schemes", list, "Print the compiled schemes and exit");
   try {
@@ -127,8 +130,12 @@ int main(int argc, char** argv) {
       throw runner::UsageError("--end-time: must be > 0, got " + hvsph::detail::to_text(end_time));
     }
     scene = runner::read_scene(scene_file);
-    runner::apply_overrides(scene, given("--coarsen") ? std::optional(coarsen) : std::nullopt,
-                            given("--end-time") ? std::optional(end_time) : std::nullopt);
+    const std::vector<std::string> notes =
+        runner::apply_overrides(scene, given("--coarsen") ? std::optional(coarsen) : std::nullopt,
+                                given("--end-time") ? std::optional(end_time) : std::nullopt);
+    if (!quiet) {
+      for (const std::string& note : notes) std::cerr << "hvsph-run: " << note << "\n";
+    }
     runner::check_buildable(scene);
     check_bodies(scene);
     if (scene.courant > 1.0) {  // allowed (a run made to fail), but never what one means
@@ -159,6 +166,7 @@ int main(int argc, char** argv) {
     }
     options.quiet = quiet;
     options.overwrite = overwrite;
+    options.dry_run = dry_run;
     options.scheme = scheme->name();
     // The same scene and options but --restart and --overwrite (a run continues in place).
     std::string command = runner::shell_word(argv[0]) + " " + runner::shell_word(scene_file) +
@@ -169,7 +177,7 @@ int main(int argc, char** argv) {
     }
     if (quiet) command += " --quiet";
     options.restart_command = command;
-    runner::prepare_output_dir(scene, options);
+    if (!dry_run) runner::prepare_output_dir(scene, options);
   } catch (const runner::SceneError& e) {
     for (const runner::Issue& issue : e.issues()) std::cerr << issue.text() << "\n";
     std::cerr << "hvsph-run: " << e.issues().size() << " problem"

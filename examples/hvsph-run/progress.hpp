@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace runner {
 
@@ -26,7 +27,8 @@ inline std::string duration_text(double seconds) {
   return out;
 }
 
-//! Reports simulated time, step, time step, steps per second and the estimated time left.
+//! Reports simulated time, step, time step, steps per second (seconds per step below one) and
+//! the estimated time left.
 class Progress {
  public:
   using Clock = std::chrono::steady_clock;
@@ -45,6 +47,7 @@ class Progress {
     if (quiet_) return;
     if (first_step_ == 0) first_step_ = steps;
     const Clock::time_point now = Clock::now();
+    if (recent_.empty()) recent_.push_back({now, t});  // where the pace is measured from
     const double since = std::chrono::duration<double>(now - last_).count();
     if (since < (terminal_ ? 0.2 : 10.0)) return;
     last_ = now;
@@ -71,11 +74,27 @@ class Progress {
     const double done =
         t_end_ > t_start_ ? std::clamp((t - t_start_) / (t_end_ - t_start_), 0.0, 1.0) : 1.0;
     const double rate = wall > 0.0 ? static_cast<double>(steps - first_step_) / wall : 0.0;
-    const std::string left = done > 0.0 ? duration_text(wall * (1.0 - done) / done) : "?";
+    // The time left at the pace of the last minute or so of simulated time per wall second, not
+    // the whole run's: the time step grows or shrinks with the flow (a blast's grows tenfold).
+    while (recent_.size() > 1 &&
+           std::chrono::duration<double>(now - recent_[1].wall).count() > pace_window_seconds) {
+      recent_.erase(recent_.begin());
+    }
+    recent_.push_back({now, t});
+    const double span = std::chrono::duration<double>(now - recent_.front().wall).count();
+    const double pace = span > 0.0 ? (t - recent_.front().t) / span : 0.0;
+    const std::string left = done >= 1.0  ? duration_text(0.0)
+                             : pace > 0.0 ? duration_text((t_end_ - t) / pace)
+                                          : "?";
+    char speed[32];
+    if (rate >= 1.0 || rate == 0.0) {
+      std::snprintf(speed, sizeof speed, "%.0f steps/s", rate);
+    } else {
+      std::snprintf(speed, sizeof speed, "%.3g s/step", 1.0 / rate);
+    }
     char line[256];
-    std::snprintf(line, sizeof line,
-                  "t = %-10.4g of %.4g  step %zu  dt %.3g  %.0f steps/s  %s left", t, t_end_, steps,
-                  dt, rate, left.c_str());
+    std::snprintf(line, sizeof line, "t = %-10.4g of %.4g  step %zu  dt %.3g  %s  %s left", t,
+                  t_end_, steps, dt, speed, left.c_str());
     if (terminal_) {
       constexpr int width = 30;
       const int filled = static_cast<int>(done * width + 0.5);
@@ -88,10 +107,17 @@ class Progress {
     }
   }
 
+  struct Sample {
+    Clock::time_point wall;
+    double t;
+  };
+  static constexpr double pace_window_seconds = 60.0;
+
   bool quiet_, terminal_;
   double t_start_, t_end_;
   Clock::time_point start_, last_;
   std::size_t first_step_ = 0;
+  std::vector<Sample> recent_;  //!< the reports of the last pace_window_seconds (and one before)
 };
 
 }  // namespace runner

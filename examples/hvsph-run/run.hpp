@@ -4,8 +4,11 @@
 // series, CSV, checkpoints, restart and the summary.
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -44,7 +47,8 @@ struct RunOptions {
   std::optional<fs::path> restart;
   bool quiet = false;
   bool overwrite = false;
-  std::string scheme;  //!< the name of the compiled scheme (schemes table)
+  bool dry_run = false;  //!< estimate the run (dry_run_estimate), run nothing, write nothing
+  std::string scheme;    //!< the name of the compiled scheme (schemes table)
   //! The command line that continues the run from a checkpoint in output_dir, but for the
   //! checkpoint's name (printed when the run is interrupted).
   std::string restart_command;
@@ -191,6 +195,70 @@ inline std::string renamed_scheme(std::string name) {
 
 }  // namespace detail
 
+namespace detail {
+
+//! "12.3 MB" (10^6 bytes), "850 kB".
+inline std::string megabytes(std::size_t bytes) {
+  char text[32];
+  if (bytes >= 1'000'000) {
+    std::snprintf(text, sizeof text, "%.1f MB", static_cast<double>(bytes) / 1e6);
+  } else {
+    std::snprintf(text, sizeof text, "%.0f kB", static_cast<double>(bytes) / 1e3);
+  }
+  return text;
+}
+
+//! "step 1: dt 0.0012, so about 6000 steps to the end if dt stayed (it follows the flow)".
+inline std::string steps_estimate(double dt, double time_left) {
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "step 1: dt %.3g, so about %.0f steps to the end if dt stayed so (it follows the "
+                "flow)",
+                dt, std::ceil(std::max(0.0, time_left) / dt));
+  return text;
+}
+
+}  // namespace detail
+
+//! --dry-run: takes three steps of `solver` (on a copy the caller throws away) and prints the
+//! particles, the solver's memory, the time step, the steps to `end` at that step and the wall
+//! time they would take at the steps' pace, and the size of the `outputs` snapshots (one is
+//! written to the temporary directory and removed); returns 0.
+template <class SolverT>
+int dry_run_estimate(SolverT& solver, double end, std::size_t outputs, bool vtu) {
+  const std::size_t particles = solver.particles().size();
+  const std::size_t bytes = solver.memory_bytes();
+  std::size_t snapshot = 0;
+  if (vtu) {
+    const fs::path file = fs::temp_directory_path() /
+                          ("hvsph-run-dry-" + std::to_string(static_cast<long>(getpid())) + ".vtu");
+    hvsph::write_vtu(file, solver.particles(), solver.pressures(solver.particles()));
+    snapshot = static_cast<std::size_t>(fs::file_size(file));
+    fs::remove(file);
+  }
+  constexpr int trial_steps = 3;
+  const auto start = std::chrono::steady_clock::now();
+  double dt = 0.0;
+  for (int k = 0; k < trial_steps; ++k) dt = solver.step().dt;
+  const double per_step =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / trial_steps;
+  const double steps = std::ceil(std::max(0.0, end - solver.time()) / dt);
+  std::printf("dry run: %zu particles, %s in the solver\n", particles,
+              detail::megabytes(bytes).c_str());
+  std::printf(
+      "dry run: dt %.3g after %d steps: about %.0f steps to the end if dt stayed so (it "
+      "follows the flow: shocks shrink it, expansion grows it)\n",
+      dt, trial_steps, steps);
+  std::printf("dry run: %.3g s a step on %d threads, so about %s of wall time\n", per_step,
+              hvsph::solver_threads(), duration_text(per_step * steps).c_str());
+  if (vtu) {
+    std::printf("dry run: %zu snapshots of about %s each (%s in all)\n", outputs,
+                detail::megabytes(snapshot).c_str(), detail::megabytes(snapshot * outputs).c_str());
+  }
+  std::printf("dry run: nothing was run or written\n");
+  return 0;
+}
+
 //! Every file a run of `s` may write into `dir` (to refuse replacing a user's files).
 inline std::vector<fs::path> outputs_of(const Scene& s, const fs::path& dir) {
   std::vector<fs::path> files{dir / "summary.json", dir / "snapshots.pvd", dir / "last_good.vtu"};
@@ -330,6 +398,14 @@ int run_scene(const Scene& s, const RunOptions& o) {
     particles = solver->particles().size();
   }
 
+  const double solver_end = origin + s.end_time;  // the solver's time at the scene's end
+  const std::size_t outputs = (o.restart ? 0 : 1) + s.output_times.size();
+  if (o.dry_run) return dry_run_estimate(*solver, solver_end, outputs, s.vtu);
+  if (!o.quiet) {
+    std::fprintf(stderr, "hvsph-run: %zu particles, %s in the solver\n", particles,
+                 detail::megabytes(solver->memory_bytes()).c_str());
+  }
+
   // The stops: outputs, checkpoints, samples, in scene time.
   const std::vector<double> stops =
       detail::merged({&s.output_times, &s.checkpoint_times, &sample_times});
@@ -381,7 +457,12 @@ int run_scene(const Scene& s, const RunOptions& o) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   Progress progress(o.quiet, std::max(restart_time, 0.0), s.end_time);
+  bool first_step = true;
   const auto on_step = [&](const SolverT& sv, const hvsph::TimeStepInfo& info) {
+    if (first_step) {
+      first_step = false;
+      progress.note(detail::steps_estimate(info.dt, solver_end - sv.time()));
+    }
     progress.update(sv.time() - origin, sv.steps(), info.dt);
     stop_if_interrupted(sv.steps());
   };

@@ -118,6 +118,7 @@ struct Scene {
   double courant = 0.3, acceleration = 0.25, eta = 1.2, min_dt_fraction = 1e-6;
   int reorder_every = 16;
   hvsph::Integrator integrator = hvsph::Integrator::ssp_rk2;
+  double coarsen = 1.0;  //!< the factor --coarsen multiplied the spacings by
   std::vector<MaterialSpec> materials;
   std::vector<BodySpec> bodies;
   std::optional<SetupSpec> setup;
