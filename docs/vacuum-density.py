@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Compares each particle's continuity density with the kernel sum of its neighbours in a 3D
-state written by hvsph (the ASCII .vtu of a snapshot or of last_good.vtu), for the known limit
+state written by hvsph (a .vtu of a snapshot or last_good.vtu, binary or ascii), for the known limit
 of docs/stability.md ("A known limit: gas expanding freely into vacuum in 3D"). Usage:
   hvsph-run examples/scenes/gas-sphere-vacuum.json --output-dir gas-sphere
   python3 docs/vacuum-density.py gas-sphere/last_good.vtu
@@ -11,15 +11,31 @@ Standard library only; O(N^2), a few seconds for the scene's 4224 particles.
 """
 import math
 import re
+import struct
 import sys
 
 
 def arrays(path):
-    """Every DataArray of the file, by name, as lists of floats."""
-    text = open(path).read()
+    """Every DataArray of the file, by name, as lists of floats: ascii text, or raw binary
+    appended data (write_vtu's default: a UInt64 byte count, then the values)."""
+    data = open(path, "rb").read()
+    block = data.find(b'<AppendedData encoding="raw">')
+    base = data.find(b"_", block) + 1 if block >= 0 else -1
+    head = data[:block].decode() if block >= 0 else data.decode()
+    order = "<" if 'byte_order="LittleEndian"' in head else ">"
+    codes = {"Float64": "d", "Int64": "q", "Int32": "i", "UInt32": "I", "UInt8": "B"}
     found = {}
-    for m in re.finditer(r'<DataArray[^>]*Name="([^"]+)"[^>]*>([^<]*)</DataArray>', text):
-        found[m.group(1)] = [float(v) for v in m.group(2).split()]
+    for m in re.finditer(r'<DataArray([^>]*?)(/?)>([^<]*)', head):
+        attributes = dict(re.findall(r'(\w+)="([^"]*)"', m.group(1)))
+        name = attributes["Name"]
+        if attributes.get("format") == "appended":
+            at = base + int(attributes["offset"])
+            (size,) = struct.unpack_from(order + "Q", data, at)
+            code = codes[attributes["type"]]
+            count = size // struct.calcsize(code)
+            found[name] = [float(v) for v in struct.unpack_from(f"{order}{count}{code}", data, at + 8)]
+        else:
+            found[name] = [float(v) for v in m.group(3).split()]
     return found
 
 

@@ -170,7 +170,7 @@ int run(const Options& o, const hvsph::DebrisCloudCase& c, const hvsph::DebrisCl
     for (std::size_t i = 0; i < p.size(); ++i) pressure[i] = solver.pressure(i);
     char name[32];
     std::snprintf(name, sizeof name, "snapshot_%04d.vtu", k);
-    hvsph::write_vtu(dir / name, p, pressure);
+    hvsph::write_vtu(dir / name, p, pressure, {.time = t});
     series.add(t, dir / name);
     if (!o.quiet) {
       std::cerr << "t = " << std::setw(6) << t << " us  step " << solver.steps() << "  dt "

@@ -17,7 +17,7 @@ bool write_last_good(const hvsph::SimulationFault& fault, const std::filesystem:
   const hvsph::LastGoodState<D>* good = fault.last_good<D>();
   if (good == nullptr) return false;
   const std::filesystem::path file = dir / "last_good.vtu";
-  hvsph::write_vtu(file, good->particles, good->pressure);
+  hvsph::write_vtu(file, good->particles, good->pressure, {.time = good->time});
   std::cerr << program << ": wrote the last good state (step " << good->steps
             << ", t = " << good->time << ") to " << file.string() << "\n";
   return true;

@@ -19,6 +19,7 @@
 #include <chrono>
 #include <optional>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -77,16 +78,54 @@ struct VtkArray {
   std::vector<std::string> values;
 };
 
-//! The DataArrays of a .vtu by Name: type, components and the whitespace-separated values.
+//! The values of type T in `bytes` bytes at `data` as text (doubles in 17 digits: exact).
+template <class T>
+std::vector<std::string> decoded(const char* data, std::size_t bytes) {
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k + sizeof(T) <= bytes; k += sizeof(T)) {
+    T v;
+    std::memcpy(&v, data + k, sizeof v);
+    std::ostringstream text;
+    text.precision(17);
+    if constexpr (sizeof(T) == 1) {
+      text << static_cast<int>(v);
+    } else {
+      text << v;
+    }
+    out.push_back(text.str());
+  }
+  return out;
+}
+
+//! The point and cell DataArrays of a .vtu by Name: type, components and the values, read from
+//! the ascii text or from the raw appended block (a UInt64 byte count, then the values).
 std::map<std::string, VtkArray> vtk_arrays(const std::string& text) {
   std::map<std::string, VtkArray> out;
-  for (std::size_t at = text.find("<DataArray "); at != std::string::npos;
+  const std::size_t block = text.find("<AppendedData encoding=\"raw\">");
+  const std::size_t base = block == std::string::npos ? block : text.find('_', block) + 1;
+  for (std::size_t at = text.find("<DataArray "); at != std::string::npos && at < block;
        at = text.find("<DataArray ", at + 1)) {
     const std::size_t content = text.find('>', at) + 1;
     const std::string tag = text.substr(at, content - at);
+    if (attribute(tag, "Name") == "TimeValue") continue;  // field data, not point data
     VtkArray array{attribute(tag, "type"), std::stoi(attribute(tag, "NumberOfComponents")), {}};
-    std::istringstream values(text.substr(content, text.find("</DataArray>", at) - content));
-    for (std::string value; values >> value;) array.values.push_back(value);
+    if (attribute(tag, "format") == "appended") {
+      REQUIRE(base != std::string::npos);
+      const std::size_t from = base + std::stoul(attribute(tag, "offset"));
+      std::uint64_t bytes = 0;
+      REQUIRE(from + sizeof bytes <= text.size());
+      std::memcpy(&bytes, text.data() + from, sizeof bytes);
+      REQUIRE(from + sizeof bytes + bytes <= text.size());
+      const char* data = text.data() + from + sizeof bytes;
+      if (array.type == "Float64") array.values = decoded<double>(data, bytes);
+      if (array.type == "Int64") array.values = decoded<std::int64_t>(data, bytes);
+      if (array.type == "Int32") array.values = decoded<std::int32_t>(data, bytes);
+      if (array.type == "UInt32") array.values = decoded<std::uint32_t>(data, bytes);
+      if (array.type == "UInt8") array.values = decoded<std::uint8_t>(data, bytes);
+    } else {
+      std::istringstream values(text.substr(content, text.find("</DataArray>", at) - content));
+      for (std::string value; values >> value;) array.values.push_back(value);
+    }
     out[attribute(tag, "Name")] = array;
   }
   return out;
@@ -209,60 +248,73 @@ Particles<D> sample_particles() {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("write_vtu writes every field of 1D, RZ and 3D particles, exactly", D, Line,
-                   Axisymmetric, Space) {
+TEST_CASE_TEMPLATE(
+    "write_vtu writes every field of 1D, RZ and 3D particles, exactly, binary or ascii", D, Line,
+    Axisymmetric, Space) {
   const TempDir dir;
   const Particles<D> p = sample_particles<D>();
   const std::size_t n = p.size();
   std::vector<double> pressure;
   for (std::size_t i = 0; i < n; ++i) pressure.push_back(0.3 - 0.01 * static_cast<double>(i));
   const fs::path file = dir.path / "particles.vtu";
-  hvsph::write_vtu(file, p, pressure);
+  for (const bool binary : {true, false}) {
+    CAPTURE(binary);
+    hvsph::write_vtu(file, p, pressure, {.binary = binary, .time = 2.5e-3 + 1e-17});
 
-  const std::string text = read_text(file);
-  const std::vector<std::string> piece = tags(text, "Piece");
-  REQUIRE(piece.size() == 1);
-  CHECK(attribute(piece[0], "NumberOfPoints") == std::to_string(n));
-  CHECK(attribute(piece[0], "NumberOfCells") == std::to_string(n));
+    const std::string text = read_text(file);
+    CHECK(contains(text, binary ? "format=\"appended\"" : "format=\"ascii\""));
+    CHECK(contains(text, "<AppendedData encoding=\"raw\">") == binary);
+    CHECK(text.substr(text.size() - 11) == "</VTKFile>\n");
+    CHECK(contains(text, "<FieldData>"));
+    const std::size_t value_at = text.find("Name=\"TimeValue\"");
+    REQUIRE(value_at != std::string::npos);
+    const std::size_t value_from = text.find('>', value_at) + 1;
+    CHECK(std::stod(text.substr(value_from, text.find('<', value_from) - value_from)) ==
+          2.5e-3 + 1e-17);  // the time, exactly
+    const std::vector<std::string> piece = tags(text, "Piece");
+    REQUIRE(piece.size() == 1);
+    CHECK(attribute(piece[0], "NumberOfPoints") == std::to_string(n));
+    CHECK(attribute(piece[0], "NumberOfCells") == std::to_string(n));
 
-  const std::map<std::string, VtkArray> arrays = vtk_arrays(text);
-  const std::map<std::string, std::pair<std::string, int>> expected{
-      {"Points", {"Float64", 3}},   {"connectivity", {"Int64", 1}},
-      {"offsets", {"Int64", 1}},    {"types", {"UInt8", 1}},
-      {"velocity", {"Float64", 3}}, {"density", {"Float64", 1}},
-      {"pressure", {"Float64", 1}}, {"internal_energy", {"Float64", 1}},
-      {"material", {"Int32", 1}},   {"id", {"UInt32", 1}},
-      {"mass", {"Float64", 1}},     {"smoothing_length", {"Float64", 1}}};
-  CHECK(arrays.size() == expected.size());
-  for (const auto& entry : expected) {
-    const std::string& name = entry.first;
-    const auto& [type, components] = entry.second;
-    CAPTURE(name);
-    REQUIRE(arrays.count(name) == 1);
-    const VtkArray& array = arrays.at(name);
-    CHECK(array.type == type);
-    CHECK(array.components == components);
-    CHECK(array.values.size() == n * static_cast<std::size_t>(components));
-  }
-
-  bool exact = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < 3; ++d) {
-      const std::size_t k = 3 * i + static_cast<std::size_t>(d);
-      const bool padding = d >= D::dims;
-      exact = exact && std::stod(arrays.at("Points").values[k]) == (padding ? 0.0 : p.x[i][d]);
-      exact = exact && std::stod(arrays.at("velocity").values[k]) == (padding ? 0.0 : p.v[i][d]);
+    const std::map<std::string, VtkArray> arrays = vtk_arrays(text);
+    const std::map<std::string, std::pair<std::string, int>> expected{
+        {"Points", {"Float64", 3}},   {"connectivity", {"Int64", 1}},
+        {"offsets", {"Int64", 1}},    {"types", {"UInt8", 1}},
+        {"velocity", {"Float64", 3}}, {"density", {"Float64", 1}},
+        {"pressure", {"Float64", 1}}, {"internal_energy", {"Float64", 1}},
+        {"material", {"Int32", 1}},   {"id", {"UInt32", 1}},
+        {"mass", {"Float64", 1}},     {"smoothing_length", {"Float64", 1}}};
+    CHECK(arrays.size() == expected.size());
+    for (const auto& entry : expected) {
+      const std::string& name = entry.first;
+      const auto& [type, components] = entry.second;
+      CAPTURE(name);
+      REQUIRE(arrays.count(name) == 1);
+      const VtkArray& array = arrays.at(name);
+      CHECK(array.type == type);
+      CHECK(array.components == components);
+      CHECK(array.values.size() == n * static_cast<std::size_t>(components));
     }
-    exact = exact && std::stod(arrays.at("density").values[i]) == p.rho[i];
-    exact = exact && std::stod(arrays.at("pressure").values[i]) == pressure[i];
-    exact = exact && std::stod(arrays.at("smoothing_length").values[i]) == p.h[i];
-    exact = exact && arrays.at("material").values[i] == std::to_string(p.material[i]);
-    exact = exact && arrays.at("id").values[i] == std::to_string(p.id[i]);
-    exact = exact && arrays.at("types").values[i] == "1";  // VTK_VERTEX
-    exact = exact && arrays.at("offsets").values[i] == std::to_string(i + 1);
+
+    bool exact = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int d = 0; d < 3; ++d) {
+        const std::size_t k = 3 * i + static_cast<std::size_t>(d);
+        const bool padding = d >= D::dims;
+        exact = exact && std::stod(arrays.at("Points").values[k]) == (padding ? 0.0 : p.x[i][d]);
+        exact = exact && std::stod(arrays.at("velocity").values[k]) == (padding ? 0.0 : p.v[i][d]);
+      }
+      exact = exact && std::stod(arrays.at("density").values[i]) == p.rho[i];
+      exact = exact && std::stod(arrays.at("pressure").values[i]) == pressure[i];
+      exact = exact && std::stod(arrays.at("smoothing_length").values[i]) == p.h[i];
+      exact = exact && arrays.at("material").values[i] == std::to_string(p.material[i]);
+      exact = exact && arrays.at("id").values[i] == std::to_string(p.id[i]);
+      exact = exact && arrays.at("types").values[i] == "1";  // VTK_VERTEX
+      exact = exact && arrays.at("offsets").values[i] == std::to_string(i + 1);
+    }
+    CHECK(exact);
+    CHECK(std::stod(arrays.at("Points").values[3]) == 2.0 / 3.0 + 1e-13);  // particle 1, x[0]
   }
-  CHECK(exact);
-  CHECK(std::stod(arrays.at("Points").values[3]) == 2.0 / 3.0 + 1e-13);  // particle 1, x[0]
 }
 
 TEST_CASE("write_vtu refuses a pressure of the wrong size and names an unwritable file") {

@@ -699,9 +699,11 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
   }
 
   if (const Json* o = r.object(doc, "", "output", false)) {
-    r.only_keys(*o, "output", {"times", "fields", "vtu", "csv"});
+    r.only_keys(*o, "output", {"times", "fields", "vtu", "vtu_format", "csv"});
     s.output_times = r.times(*o, "output", "times", s.end_time, s.output_count);
     s.vtu = r.boolean(*o, "output", "vtu", true);
+    s.vtu_binary =
+        r.choice(*o, "output", "vtu_format", false, "binary", {"binary", "ascii"}) == "binary";
     s.csv = r.boolean(*o, "output", "csv", false);
     if (const auto f = o->find("fields"); f != o->end()) {
       if (!f->is_array() || f->empty()) {

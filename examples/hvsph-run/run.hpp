@@ -416,7 +416,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
     if (s.vtu) {
       pressure = solver->pressures(p);
       const fs::path file = dir / detail::numbered("snapshot", k, "vtu");
-      hvsph::write_vtu(file, p, pressure);
+      hvsph::write_vtu(file, p, pressure, {.binary = s.vtu_binary, .time = t});
       series.add(t, file);
     }
     if (s.csv)

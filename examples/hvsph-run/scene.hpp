@@ -129,6 +129,7 @@ struct Scene {
   std::vector<std::string> fields{"x",        "velocity", "density", "pressure", "internal_energy",
                                   "material", "id"};
   bool vtu = true, csv = false;
+  bool vtu_binary = true;  //!< output.vtu_format: binary (appended raw data) or ascii
   std::vector<double> checkpoint_times;
   std::optional<int> checkpoint_count;  //!< checkpoint times given as {"count": N}
 

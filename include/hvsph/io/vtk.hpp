@@ -1,4 +1,5 @@
 #pragma once
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <span>
 #include <string>
 #include <system_error>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -55,27 +57,83 @@ inline std::string xml_escaped(const std::string& text) {
   return out;
 }
 
-//! Writes one ascii VTK DataArray of `count` tuples; `write_tuple(i)` writes tuple i.
-template <class WriteTuple>
-void write_vtk_array(std::ostream& out, const char* type, const char* name, int components,
-                     std::size_t count, WriteTuple&& write_tuple) {
-  out << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\""
-      << components << "\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < count; ++i) {
-    out << "          ";
-    write_tuple(i);
-    out << '\n';
-  }
-  out << "        </DataArray>\n";
+//! Component d of `v` padded with zeros to three: (x, 0, 0), (x0, x1, 0), (x0, x1, x2).
+template <class Vector>
+double padded(const Vector& v, int d) {
+  constexpr int n = Vector::RowsAtCompileTime;
+  static_assert(n >= 1 && n <= 3, "padded: vectors of 1, 2 or 3 components");
+  return d < n ? v[d] : 0.0;
 }
 
-//! Writes the N components of `v` padded with zeros to three: (x, 0, 0), (x0, x1, 0), (x0, x1, x2).
-template <class Vector>
-void write_padded(std::ostream& out, const Vector& v) {
-  constexpr int n = Vector::RowsAtCompileTime;
-  static_assert(n >= 1 && n <= 3, "write_padded: vectors of 1, 2 or 3 components");
-  for (int d = 0; d < 3; ++d) out << (d > 0 ? " " : "") << (d < n ? v[d] : 0.0);
+//! The VTK name of an array's value type.
+template <class T>
+constexpr const char* vtk_type() {
+  if constexpr (std::is_same_v<T, double>) return "Float64";
+  if constexpr (std::is_same_v<T, std::int64_t>) return "Int64";
+  if constexpr (std::is_same_v<T, std::int32_t>) return "Int32";
+  if constexpr (std::is_same_v<T, std::uint32_t>) return "UInt32";
+  if constexpr (std::is_same_v<T, std::uint8_t>) return "UInt8";
 }
+
+//! The DataArrays of one .vtu file: written inline as text (ascii), or as references into the
+//! appended block of raw binary data that finish() writes (each array there a UInt64 byte count
+//! and the values in the machine's byte order, which the file's byte_order names).
+class VtuArrays {
+ public:
+  VtuArrays(std::ostream& out, bool binary) : out_(out), binary_(binary) {}
+
+  //! An array of `count` tuples of `components` values of type T, value(i, c) the c-th of
+  //! tuple i.
+  template <class T, class Value>
+  void add(const char* name, int components, std::size_t count, Value&& value) {
+    out_ << "        <DataArray type=\"" << vtk_type<T>() << "\" Name=\"" << name
+         << "\" NumberOfComponents=\"" << components << "\" format=\"";
+    if (binary_) {
+      out_ << "appended\" offset=\"" << appended_.size() << "\"/>\n";
+      const std::uint64_t bytes = count * static_cast<std::size_t>(components) * sizeof(T);
+      append(&bytes, sizeof bytes);
+      for (std::size_t i = 0; i < count; ++i) {
+        for (int c = 0; c < components; ++c) {
+          const T v = static_cast<T>(value(i, c));
+          append(&v, sizeof v);
+        }
+      }
+      return;
+    }
+    out_ << "ascii\">\n";
+    for (std::size_t i = 0; i < count; ++i) {
+      out_ << "          ";
+      for (int c = 0; c < components; ++c) {
+        const T v = static_cast<T>(value(i, c));
+        out_ << (c > 0 ? " " : "");
+        if constexpr (sizeof(T) == 1) {
+          out_ << static_cast<int>(v);  // a number, not a character
+        } else {
+          out_ << v;
+        }
+      }
+      out_ << '\n';
+    }
+    out_ << "        </DataArray>\n";
+  }
+
+  //! The appended block, after </UnstructuredGrid> (nothing for ascii).
+  void finish() {
+    if (!binary_) return;
+    out_ << "  <AppendedData encoding=\"raw\">\n   _";
+    out_.write(appended_.data(), static_cast<std::streamsize>(appended_.size()));
+    out_ << "\n  </AppendedData>\n";
+  }
+
+ private:
+  void append(const void* data, std::size_t size) {
+    appended_.append(static_cast<const char*>(data), size);
+  }
+
+  std::ostream& out_;
+  bool binary_;
+  std::string appended_;
+};
 
 //! `file` relative to `directory` as a generic (forward-slash) string, both made absolute
 //! lexically; `file` absolute where no relative path exists (another root).
@@ -88,11 +146,20 @@ inline std::string relative_path(const std::filesystem::path& file,
 
 }  // namespace detail
 
+//! How write_vtu writes a file.
+struct VtuOptions {
+  //! Raw binary data appended to the XML (the default: exact, a third of ascii's size, quick
+  //! to write and read), or ascii text (every double in max_digits10 digits, exact too).
+  bool binary = true;
+  //! The simulated time, written as the TimeValue field data (ParaView shows it) where finite.
+  double time = std::numeric_limits<double>::quiet_NaN();
+};
+
 namespace detail {
-//! write_vtu's body; `more(out)` writes further point-data arrays.
+//! write_vtu's body; `more(arrays)` adds further point-data arrays.
 template <Dimension D, class More>
 void write_vtu_with(const std::filesystem::path& file, const Particles<D>& particles,
-                    std::span<const double> pressure, More&& more) {
+                    std::span<const double> pressure, const VtuOptions& options, More&& more) {
   const std::size_t n = particles.size();
   const std::string rule = "== particles.size() = " + std::to_string(n);
   const std::pair<const char*, std::size_t> sizes[] = {
@@ -108,69 +175,76 @@ void write_vtu_with(const std::filesystem::path& file, const Particles<D>& parti
     detail::require(size == n, "write_vtu", field, rule, size);
   }
 
-  std::ofstream out = detail::open_output(file, "write_vtu");
+  std::ofstream out = detail::open_output(file, "write_vtu", std::ios::binary);
   detail::use_exact_numbers(out);
-  out << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "  <UnstructuredGrid>\n"
-      << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n"
+  const char* order = std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
+      << (options.binary ? "version=\"1.0\"" : "version=\"0.1\"") << " byte_order=\"" << order
+      << "\"" << (options.binary ? " header_type=\"UInt64\"" : "") << ">\n  <UnstructuredGrid>\n";
+  if (std::isfinite(options.time)) {
+    out << "    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" "
+           "NumberOfTuples=\"1\" format=\"ascii\">"
+        << options.time << "</DataArray>\n    </FieldData>\n";
+  }
+  out << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n"
       << "      <Points>\n";
-  detail::write_vtk_array(out, "Float64", "Points", 3, n,
-                          [&](std::size_t i) { detail::write_padded(out, particles.x[i]); });
-  out << "      </Points>\n      <Cells>\n";
-  detail::write_vtk_array(out, "Int64", "connectivity", 1, n, [&](std::size_t i) { out << i; });
-  detail::write_vtk_array(out, "Int64", "offsets", 1, n, [&](std::size_t i) { out << i + 1; });
-  detail::write_vtk_array(out, "UInt8", "types", 1, n, [&](std::size_t) { out << "1"; });
-  out << "      </Cells>\n      <PointData Scalars=\"density\" Vectors=\"velocity\">\n";
-  detail::write_vtk_array(out, "Float64", "velocity", 3, n,
-                          [&](std::size_t i) { detail::write_padded(out, particles.v[i]); });
-  const auto write_doubles = [&](const char* name, std::span<const double> values) {
-    detail::write_vtk_array(out, "Float64", name, 1, n, [&](std::size_t i) { out << values[i]; });
+  VtuArrays arrays(out, options.binary);
+  const auto scalar = [](std::span<const double> values) {
+    return [values](std::size_t i, int) { return values[i]; };
   };
-  write_doubles("density", particles.rho);
-  write_doubles("pressure", pressure);
-  write_doubles("internal_energy", particles.e);
-  detail::write_vtk_array(out, "Int32", "material", 1, n, [&](std::size_t i) {
-    out << static_cast<std::int32_t>(particles.material[i]);
-  });
-  detail::write_vtk_array(out, "UInt32", "id", 1, n,
-                          [&](std::size_t i) { out << particles.id[i]; });
-  write_doubles("mass", particles.m);
-  write_doubles("smoothing_length", particles.h);
-  more(out);
-  out << "      </PointData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  arrays.add<double>("Points", 3, n,
+                     [&](std::size_t i, int d) { return padded(particles.x[i], d); });
+  out << "      </Points>\n      <Cells>\n";
+  arrays.add<std::int64_t>("connectivity", 1, n, [](std::size_t i, int) { return i; });
+  arrays.add<std::int64_t>("offsets", 1, n, [](std::size_t i, int) { return i + 1; });
+  arrays.add<std::uint8_t>("types", 1, n, [](std::size_t, int) { return 1; });  // VTK_VERTEX
+  out << "      </Cells>\n      <PointData Scalars=\"density\" Vectors=\"velocity\">\n";
+  arrays.add<double>("velocity", 3, n,
+                     [&](std::size_t i, int d) { return padded(particles.v[i], d); });
+  arrays.add<double>("density", 1, n, scalar(particles.rho));
+  arrays.add<double>("pressure", 1, n, scalar(pressure));
+  arrays.add<double>("internal_energy", 1, n, scalar(particles.e));
+  arrays.add<std::int32_t>("material", 1, n,
+                           [&](std::size_t i, int) { return particles.material[i]; });
+  arrays.add<std::uint32_t>("id", 1, n, [&](std::size_t i, int) { return particles.id[i]; });
+  arrays.add<double>("mass", 1, n, scalar(particles.m));
+  arrays.add<double>("smoothing_length", 1, n, scalar(particles.h));
+  more(arrays);
+  out << "      </PointData>\n    </Piece>\n  </UnstructuredGrid>\n";
+  arrays.finish();
+  out << "</VTKFile>\n";
   detail::close_output(out, file, "write_vtu");
 }
 }  // namespace detail
 
-//! Writes the particles and their pressures as an ascii VTK XML UnstructuredGrid (.vtu) for
-//! ParaView: one VTK_VERTEX cell per particle, points padded to 3D ((z, r, 0) in RZ) and the
-//! point data velocity (padded), density, pressure, internal_energy, material (Int32), id
-//! (UInt32), mass and smoothing_length, every double in max_digits10 digits (exact round
-//! trip). Throws std::invalid_argument if pressure or a particle field does not have one value
+//! Writes the particles and their pressures as a VTK XML UnstructuredGrid (.vtu) for ParaView:
+//! one VTK_VERTEX cell per particle, points padded to 3D ((z, r, 0) in RZ) and the point data
+//! velocity (padded), density, pressure, internal_energy, material (Int32), id (UInt32), mass
+//! and smoothing_length, exact either way (options: raw binary appended data or ascii, and the
+//! time). Throws std::invalid_argument if pressure or a particle field does not have one value
 //! per particle, std::runtime_error naming the file if it cannot be written.
 template <Dimension D>
 void write_vtu(const std::filesystem::path& file, const Particles<D>& particles,
-               std::span<const double> pressure) {
-  detail::write_vtu_with(file, particles, pressure, [](std::ostream&) {});
+               std::span<const double> pressure, const VtuOptions& options = {}) {
+  detail::write_vtu_with(file, particles, pressure, options, [](detail::VtuArrays&) {});
 }
 
 //! write_vtu of particles with the fields their solver's policies declare (fields.hpp): each
 //! declared field of arithmetic values is one more Float64 point-data array under its name.
 template <Dimension D, class Extra>
 void write_vtu(const std::filesystem::path& file, const ParticlesWith<D, Extra>& particles,
-               std::span<const double> pressure) {
+               std::span<const double> pressure, const VtuOptions& options = {}) {
   const std::size_t n = particles.size();
   particles.fields.for_each_field([&](const char* name, const auto& field) {
     detail::require(field.size() == n, "write_vtu",
                     std::string("particles.fields.") + name + ".size()",
                     "== particles.size() = " + std::to_string(n), field.size());
   });
-  detail::write_vtu_with(file, particles, pressure, [&](std::ostream& out) {
+  detail::write_vtu_with(file, particles, pressure, options, [&](detail::VtuArrays& arrays) {
     particles.fields.for_each_field([&](const char* name, const auto& field) {
       if constexpr (std::is_arithmetic_v<std::decay_t<decltype(field[0])>>) {
-        detail::write_vtk_array(out, "Float64", name, 1, n,
-                                [&](std::size_t i) { out << static_cast<double>(field[i]); });
+        arrays.add<double>(name, 1, n,
+                           [&](std::size_t i, int) { return static_cast<double>(field[i]); });
       }
     });
   });
