@@ -217,6 +217,19 @@ if(HVSPH_BUILD_TESTS AND TARGET readme_example AND TARGET custom_eos AND TARGET 
 endif()
 
 # ---------------------------------------------------------------------------
+# A newcomer's first steps (label `newcomer`, check_newcomer.cmake): the README's demo command
+# as written, and the scene of docs/scene-files.md's "Example" (its tests are with hvsph-run's).
+# ---------------------------------------------------------------------------
+if(HVSPH_BUILD_TESTS AND TARGET debris_cloud)
+  add_test(NAME newcomer_readme_demo
+    COMMAND ${CMAKE_COMMAND} -DMODE=demo -DPROGRAM=$<TARGET_FILE:debris_cloud>
+      -DREADME=${PROJECT_SOURCE_DIR}/README.md -DDIR=${CMAKE_BINARY_DIR}/newcomer_demo
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_newcomer.cmake)
+  set_tests_properties(newcomer_readme_demo PROPERTIES LABELS "cli;newcomer" TIMEOUT 300
+    ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+endif()
+
+# ---------------------------------------------------------------------------
 # hvsph-run, the installed scene-file runner, and its tests (hvsph-run/CMakeLists.txt). Its
 # build files go to <build>/examples/hvsph-run-build, so that the program itself can be
 # <build>/examples/hvsph-run, beside the other examples.

@@ -251,6 +251,16 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
 
   set_tests_properties(${hvsph_run_tests} PROPERTIES LABELS cli TIMEOUT 120
     ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+  # The scene of docs/scene-files.md's "Example", as a newcomer copies it out; with the
+  # interrupted restart and the dry run, the rest of the `newcomer` label.
+  add_test(NAME newcomer_doc_scene
+    COMMAND ${CMAKE_COMMAND} -DMODE=scene -DPROGRAM=$<TARGET_FILE:hvsph_run>
+      -DDOC=${PROJECT_SOURCE_DIR}/docs/scene-files.md -DDIR=${hvsph_run_out}/newcomer_scene
+      -P ${PROJECT_SOURCE_DIR}/examples/check_newcomer.cmake)
+  set_tests_properties(newcomer_doc_scene PROPERTIES TIMEOUT 120
+    ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+  set_tests_properties(newcomer_doc_scene hvsph_run_cli_restart hvsph_run_cli_dry_run PROPERTIES
+    LABELS "cli;newcomer")
   # Two threads that stay two beside ctest's other tests (a fixed team, threads.hpp).
   set_tests_properties(hvsph_run_cli_threads PROPERTIES
     ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;OMP_DYNAMIC=false")
