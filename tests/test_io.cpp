@@ -140,8 +140,9 @@ struct Png {
   std::uint32_t width = 0;
   std::uint32_t height = 0;
   std::vector<std::uint8_t> filtered;  //!< the rows with their filter bytes
-  std::vector<std::uint8_t> rgb;       //!< the rows without
-  std::size_t stored_blocks = 0;
+  std::vector<std::uint8_t> rgb;       //!< the rows without, unfiltered
+  std::size_t fixed_blocks = 0;        //!< deflate blocks of fixed Huffman codes
+  std::size_t stream_bytes = 0;        //!< the zlib stream's size
 
   Rgb pixel(std::size_t i, std::size_t j) const {
     const std::size_t k = 3 * (j * width + i);
@@ -149,9 +150,95 @@ struct Png {
   }
 };
 
+//! Reads a deflate stream's bits, least significant first (RFC 1951 §3.1.1).
+struct BitReader {
+  const std::vector<std::uint8_t>& bytes;
+  std::size_t at;  //!< the next byte
+  int bit = 0;     //!< the next bit of it
+  std::uint32_t get(int n) {
+    std::uint32_t v = 0;
+    for (int k = 0; k < n; ++k) {
+      REQUIRE(at < bytes.size());
+      v |= static_cast<std::uint32_t>((bytes[at] >> bit) & 1) << k;
+      if (++bit == 8) {
+        bit = 0;
+        ++at;
+      }
+    }
+    return v;
+  }
+  //! A fixed-code literal/length symbol, its code read most significant bit first (§3.2.6).
+  int fixed_symbol() {
+    std::uint32_t code = 0;
+    for (int length = 1; length <= 9; ++length) {
+      code = code << 1 | get(1);
+      if (length == 7 && code <= 0x17) return 256 + static_cast<int>(code);
+      if (length == 8 && code >= 0x30 && code <= 0xBF) return static_cast<int>(code) - 0x30;
+      if (length == 8 && code >= 0xC0 && code <= 0xC7) return 280 + static_cast<int>(code) - 0xC0;
+      if (length == 9 && code >= 0x190) return 144 + static_cast<int>(code) - 0x190;
+    }
+    FAIL("not a fixed Huffman code");
+    return -1;
+  }
+};
+
+//! Inflates a deflate stream of stored and fixed-Huffman blocks (what write_png may write),
+//! from byte `at` of `stream`; returns the byte after it. Counts the fixed blocks.
+std::size_t inflate(const std::vector<std::uint8_t>& stream, std::size_t at,
+                    std::vector<std::uint8_t>& out, std::size_t& fixed_blocks) {
+  static constexpr int length_base[] = {3,  4,  5,  6,   7,   8,   9,   10,  11, 13,
+                                        15, 17, 19, 23,  27,  31,  35,  43,  51, 59,
+                                        67, 83, 99, 115, 131, 163, 195, 227, 258};
+  static constexpr int length_extra[] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                         2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+  static constexpr int distance_base[] = {
+      1,   2,   3,   4,   5,   7,    9,    13,   17,   25,   33,   49,   65,    97,    129,
+      193, 257, 385, 513, 769, 1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
+  BitReader bits{stream, at};
+  for (bool final = false; !final;) {
+    final = bits.get(1) == 1;
+    const std::uint32_t type = bits.get(2);
+    REQUIRE(type <= 1);  // stored or fixed codes
+    if (type == 0) {
+      if (bits.bit != 0) {
+        bits.bit = 0;
+        ++bits.at;
+      }
+      REQUIRE(bits.at + 4 <= stream.size());
+      const std::uint32_t len = stream[bits.at] | std::uint32_t{stream[bits.at + 1]} << 8;
+      const std::uint32_t nlen = stream[bits.at + 2] | std::uint32_t{stream[bits.at + 3]} << 8;
+      CHECK(nlen == (~len & 0xFFFFu));
+      bits.at += 4;
+      REQUIRE(bits.at + len <= stream.size());
+      out.insert(out.end(), stream.begin() + static_cast<std::ptrdiff_t>(bits.at),
+                 stream.begin() + static_cast<std::ptrdiff_t>(bits.at + len));
+      bits.at += len;
+      continue;
+    }
+    ++fixed_blocks;
+    for (int symbol = bits.fixed_symbol(); symbol != 256; symbol = bits.fixed_symbol()) {
+      if (symbol < 256) {
+        out.push_back(static_cast<std::uint8_t>(symbol));
+        continue;
+      }
+      REQUIRE(symbol <= 285);
+      const int k = symbol - 257;
+      const int length = length_base[k] + static_cast<int>(bits.get(length_extra[k]));
+      std::uint32_t code = 0;
+      for (int b = 0; b < 5; ++b) code = code << 1 | bits.get(1);
+      REQUIRE(code < 30);
+      const int extra = code < 4 ? 0 : static_cast<int>(code) / 2 - 1;
+      const auto distance = static_cast<std::size_t>(distance_base[code]) + bits.get(extra);
+      REQUIRE(distance <= out.size());
+      for (int n = 0; n < length; ++n) out.push_back(out[out.size() - distance]);
+    }
+  }
+  return bits.bit == 0 ? bits.at : bits.at + 1;
+}
+
 //! Parses a PNG as write_png writes it, checking on the way the signature, the IHDR fields,
-//! every chunk's CRC-32, the zlib header, the stored deflate blocks, the filter bytes and the
-//! Adler-32 of the stream.
+//! every chunk's CRC-32, the zlib header, the deflate blocks (inflated), the filter bytes (None
+//! or Sub, undone) and the Adler-32 of the stream.
 Png parse_png(const std::vector<std::uint8_t>& file) {
   const std::vector<std::uint8_t> signature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
   REQUIRE(file.size() > signature.size());
@@ -192,30 +279,20 @@ Png parse_png(const std::vector<std::uint8_t>& file) {
   CHECK((stream[0] & 0x0F) == 8);                  // deflate
   CHECK((stream[0] * 256 + stream[1]) % 31 == 0);  // header check bits
   CHECK((stream[1] & 0x20) == 0);                  // no preset dictionary
-  std::size_t at = 2;
-  for (bool final = false; !final;) {
-    REQUIRE(at + 5 <= stream.size());
-    final = (stream[at] & 1) != 0;
-    CHECK((stream[at] >> 1) == 0);  // BTYPE 00, stored
-    const std::uint32_t len = stream[at + 1] | std::uint32_t{stream[at + 2]} << 8;
-    const std::uint32_t nlen = stream[at + 3] | std::uint32_t{stream[at + 4]} << 8;
-    CHECK(nlen == (~len & 0xFFFFu));
-    at += 5;
-    REQUIRE(at + len <= stream.size());
-    png.filtered.insert(png.filtered.end(), stream.begin() + static_cast<std::ptrdiff_t>(at),
-                        stream.begin() + static_cast<std::ptrdiff_t>(at + len));
-    at += len;
-    ++png.stored_blocks;
-  }
+  png.stream_bytes = stream.size();
+  const std::size_t at = inflate(stream, 2, png.filtered, png.fixed_blocks);
   REQUIRE(at + 4 == stream.size());
   CHECK(big_endian(stream, at) == hvsph::detail::adler32(png.filtered));
 
   const std::size_t row = 3 * std::size_t{png.width};
   REQUIRE(png.filtered.size() == png.height * (row + 1));
   for (std::size_t j = 0; j < png.height; ++j) {
-    const auto first = png.filtered.begin() + static_cast<std::ptrdiff_t>(j * (row + 1));
-    CHECK(*first == 0);  // filter type None
-    png.rgb.insert(png.rgb.end(), first + 1, first + 1 + static_cast<std::ptrdiff_t>(row));
+    const std::uint8_t* line = png.filtered.data() + j * (row + 1);
+    REQUIRE(line[0] <= 1);  // filter type None or Sub
+    for (std::size_t k = 0; k < row; ++k) {
+      const std::uint8_t left = line[0] == 1 && k >= 3 ? png.rgb[png.rgb.size() - 3] : 0;
+      png.rgb.push_back(static_cast<std::uint8_t>(line[1 + k] + left));
+    }
   }
   return png;
 }
@@ -375,30 +452,50 @@ TEST_CASE("crc32 and adler32 give their check values") {
         0x11E60398u);
 }
 
-TEST_CASE("write_png writes a valid RGB PNG in stored deflate blocks") {
+TEST_CASE("write_png writes a valid, compressed RGB PNG") {
   const TempDir dir;
-  SUBCASE("3 x 2 pixels") {
+  SUBCASE("3 x 2 pixels: each row Sub-filtered") {
     std::vector<std::uint8_t> rgb(18);
     for (std::size_t k = 0; k < rgb.size(); ++k) rgb[k] = static_cast<std::uint8_t>(37 * k + 5);
     hvsph::write_png(dir.path / "small.png", 3, 2, rgb);
     const Png png = parse_png(read_bytes(dir.path / "small.png"));
     CHECK(png.width == 3);
     CHECK(png.height == 2);
-    CHECK(png.stored_blocks == 1);
-    std::vector<std::uint8_t> filtered{0};
-    filtered.insert(filtered.end(), rgb.begin(), rgb.begin() + 9);
-    filtered.push_back(0);
-    filtered.insert(filtered.end(), rgb.begin() + 9, rgb.end());
+    CHECK(png.fixed_blocks == 1);
+    std::vector<std::uint8_t> filtered;
+    for (std::size_t row = 0; row < 2; ++row) {
+      filtered.push_back(1);  // Sub: each byte less the one three before
+      for (std::size_t k = 0; k < 9; ++k) {
+        const std::size_t at = 9 * row + k;
+        filtered.push_back(static_cast<std::uint8_t>(rgb[at] - (k >= 3 ? rgb[at - 3] : 0)));
+      }
+    }
     CHECK(png.filtered == filtered);
+    CHECK(png.rgb == rgb);
   }
-  SUBCASE("150 x 150 pixels: more than one stored block") {
+  SUBCASE("150 x 150 random pixels: exact, if not smaller") {
     std::vector<std::uint8_t> rgb(3 * 150 * 150);
     std::mt19937 rng(7u);
     for (auto& byte : rgb) byte = static_cast<std::uint8_t>(rng());
     hvsph::write_png(dir.path / "large.png", 150, 150, rgb);
     const Png png = parse_png(read_bytes(dir.path / "large.png"));
-    CHECK(png.stored_blocks == 2);  // 150 · 451 = 67650 bytes of rows
     CHECK(png.rgb == rgb);
+  }
+  SUBCASE("400 x 300 of flat colours, as a side view is: under 2 % of the raw rows") {
+    std::vector<std::uint8_t> rgb(3 * 400 * 300, 255);
+    for (std::size_t j = 100; j < 200; ++j) {
+      for (std::size_t i = 50; i < 350; ++i) {
+        const std::size_t k = 3 * (j * 400 + i);
+        rgb[k] = 139;  // a dark red band
+        rgb[k + 1] = rgb[k + 2] = 0;
+      }
+    }
+    hvsph::write_png(dir.path / "flat.png", 400, 300, rgb);
+    const Png png = parse_png(read_bytes(dir.path / "flat.png"));
+    CHECK(png.rgb == rgb);
+    MESSAGE("zlib stream " << png.stream_bytes << " bytes for " << rgb.size() + 300
+                           << " bytes of rows");
+    CHECK(png.stream_bytes < (rgb.size() + 300) / 50);
   }
 }
 

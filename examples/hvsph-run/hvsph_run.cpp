@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
       }
       std::ifstream in(sidecar);
       try {
-        (void)nlohmann::json::parse(in);
+        [[maybe_unused]] const nlohmann::json state = nlohmann::json::parse(in);
       } catch (const nlohmann::json::exception& e) {
         throw runner::UsageError(
             "--restart: '" + sidecar.string() +

@@ -64,26 +64,89 @@ inline void append_big_endian(std::vector<std::uint8_t>& out, std::uint32_t valu
   }
 }
 
-//! A zlib stream (RFC 1950) of `data` in stored deflate blocks (RFC 1951 §3.2.4) of at most
-//! 65535 bytes each.
-inline std::vector<std::uint8_t> zlib_stored(std::span<const std::uint8_t> data) {
-  constexpr std::size_t block = 65535;
+//! Bits into bytes, least significant first, as a deflate stream holds them (RFC 1951 §3.1.1).
+class DeflateBits {
+ public:
+  explicit DeflateBits(std::vector<std::uint8_t>& out) : out_(out) {}
+  //! The n low bits of `value`, its least significant first.
+  void put(std::uint32_t value, int n) {
+    buffer_ |= static_cast<std::uint64_t>(value) << count_;
+    count_ += n;
+    for (; count_ >= 8; count_ -= 8, buffer_ >>= 8) {
+      out_.push_back(static_cast<std::uint8_t>(buffer_ & 0xFFu));
+    }
+  }
+  //! A Huffman code of n bits, its most significant bit first (RFC 1951 §3.1.1).
+  void put_code(std::uint32_t code, int n) {
+    std::uint32_t reversed = 0;
+    for (int k = 0; k < n; ++k) reversed |= ((code >> k) & 1u) << (n - 1 - k);
+    put(reversed, n);
+  }
+  //! Pads the last byte with zeros.
+  void flush() {
+    if (count_ > 0) out_.push_back(static_cast<std::uint8_t>(buffer_ & 0xFFu));
+    buffer_ = 0;
+    count_ = 0;
+  }
+
+ private:
+  std::vector<std::uint8_t>& out_;
+  std::uint64_t buffer_ = 0;
+  int count_ = 0;
+};
+
+//! Literal/length symbol 0-287 in deflate's fixed Huffman code (RFC 1951 §3.2.6).
+inline void put_fixed_symbol(DeflateBits& bits, int symbol) {
+  const auto s = static_cast<std::uint32_t>(symbol);
+  if (symbol < 144) {
+    bits.put_code(0x30u + s, 8);
+  } else if (symbol < 256) {
+    bits.put_code(0x190u + s - 144u, 9);
+  } else if (symbol < 280) {
+    bits.put_code(s - 256u, 7);
+  } else {
+    bits.put_code(0xC0u + s - 280u, 8);
+  }
+}
+
+//! A match of `length` (3-258) bytes at distance 1, the byte before it repeated: its length
+//! code and extra bits (RFC 1951 §3.2.5), then distance code 0 (5 bits, fixed code).
+inline void put_repeat(DeflateBits& bits, int length) {
+  static constexpr std::array<int, 29> base{3,  4,  5,  6,   7,   8,   9,   10,  11, 13,
+                                            15, 17, 19, 23,  27,  31,  35,  43,  51, 59,
+                                            67, 83, 99, 115, 131, 163, 195, 227, 258};
+  static constexpr std::array<int, 29> extra{0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                             2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+  std::size_t k = base.size() - 1;
+  while (base[k] > length) --k;
+  put_fixed_symbol(bits, 257 + static_cast<int>(k));
+  bits.put(static_cast<std::uint32_t>(length - base[k]), extra[k]);
+  bits.put_code(0, 5);
+}
+
+//! A zlib stream (RFC 1950) of `data` in one deflate block of fixed Huffman codes (RFC 1951
+//! §3.2.6) whose only matches repeat the byte before: runs of equal bytes, which PNG's Sub
+//! filter makes of an image's flat colours, cost about 15 bits per 258 bytes.
+inline std::vector<std::uint8_t> zlib_runs(std::span<const std::uint8_t> data) {
   std::vector<std::uint8_t> out{0x78, 0x01};  // deflate, 32 KiB window, no dictionary
-  std::size_t offset = 0;
-  do {
-    const std::size_t length = std::min(block, data.size() - offset);
-    const bool final = offset + length == data.size();
-    const auto len = static_cast<std::uint16_t>(length);
-    const auto nlen = static_cast<std::uint16_t>(~len);
-    out.push_back(final ? 1 : 0);  // BFINAL, BTYPE = 00 (stored)
-    out.push_back(static_cast<std::uint8_t>(len & 0xFFu));
-    out.push_back(static_cast<std::uint8_t>(len >> 8));
-    out.push_back(static_cast<std::uint8_t>(nlen & 0xFFu));
-    out.push_back(static_cast<std::uint8_t>(nlen >> 8));
-    const auto first = data.begin() + static_cast<std::ptrdiff_t>(offset);
-    out.insert(out.end(), first, first + static_cast<std::ptrdiff_t>(length));
-    offset += length;
-  } while (offset < data.size());
+  DeflateBits bits(out);
+  bits.put(1, 1);  // BFINAL
+  bits.put(1, 2);  // BTYPE 01: fixed Huffman codes
+  for (std::size_t i = 0; i < data.size();) {
+    std::size_t run = 0;
+    if (i > 0) {
+      while (i + run < data.size() && run < 258 && data[i + run] == data[i - 1]) ++run;
+    }
+    if (run >= 3) {
+      put_repeat(bits, static_cast<int>(run));
+      i += run;
+    } else {
+      put_fixed_symbol(bits, data[i]);
+      ++i;
+    }
+  }
+  put_fixed_symbol(bits, 256);  // end of block
+  bits.flush();
   append_big_endian(out, adler32(data));
   return out;
 }
@@ -104,7 +167,8 @@ inline void write_png_chunk(std::ofstream& out, const char (&type)[5],
 }  // namespace detail
 
 //! Writes an 8-bit RGB PNG of `width` × `height` pixels, `rgb` row by row from the top, three
-//! bytes a pixel: filter 0 on every row, the rows in stored (uncompressed) deflate blocks.
+//! bytes a pixel: the Sub filter on every row (each byte less the one a pixel before, PNG
+//! §9.2), compressed as detail::zlib_runs does.
 //! Throws std::invalid_argument naming width, height or rgb.size(), std::runtime_error naming
 //! the file if it cannot be written.
 inline void write_png(const std::filesystem::path& file, int width, int height,
@@ -119,15 +183,17 @@ inline void write_png(const std::filesystem::path& file, int width, int height,
   std::vector<std::uint8_t> filtered;
   filtered.reserve(expected + static_cast<std::size_t>(height));
   for (std::size_t r = 0; r < static_cast<std::size_t>(height); ++r) {
-    filtered.push_back(0);  // filter type None
-    const auto first = rgb.begin() + static_cast<std::ptrdiff_t>(r * row);
-    filtered.insert(filtered.end(), first, first + static_cast<std::ptrdiff_t>(row));
+    filtered.push_back(1);  // filter type Sub
+    const std::uint8_t* line = rgb.data() + r * row;
+    for (std::size_t k = 0; k < row; ++k) {
+      filtered.push_back(static_cast<std::uint8_t>(line[k] - (k >= 3 ? line[k - 3] : 0)));
+    }
   }
   std::vector<std::uint8_t> header;
   detail::append_big_endian(header, static_cast<std::uint32_t>(width));
   detail::append_big_endian(header, static_cast<std::uint32_t>(height));
   header.insert(header.end(), {8, 2, 0, 0, 0});  // depth 8, RGB, deflate, filter 0, no interlace
-  const std::vector<std::uint8_t> stream = detail::zlib_stored(filtered);
+  const std::vector<std::uint8_t> stream = detail::zlib_runs(filtered);
 
   std::ofstream out = detail::open_output(file, "write_png", std::ios::binary);
   constexpr std::uint8_t signature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
