@@ -99,6 +99,13 @@ Json budget_json(const hvsph::Budget<D>& before, const hvsph::Budget<D>& after) 
             {"internal_final", after.internal}}}};
 }
 
+//! A measured shock radius beside the exact one, and its relative error.
+inline Json shock_radius_json(double measured, double exact) {
+  return {{"shock_radius", number_json(measured)},
+          {"shock_radius_exact", exact},
+          {"shock_radius_relative_error", number_json(measured / exact - 1.0)}};
+}
+
 //! Writes `doc` to `file` (indented), throwing std::runtime_error naming the file on failure.
 inline void write_json(const fs::path& file, const Json& doc) {
   std::ofstream out = hvsph::detail::open_output(file, "hvsph-run");
@@ -596,36 +603,32 @@ int run_scene(const Scene& s, const RunOptions& o) {
   if (s.setup && s.setup->type == "sedov") {
     const hvsph::SedovBlast b = sedov_of(s);
     const hvsph::SedovMeasurement m = hvsph::measure_sedov(b, solver->particles());
-    summary["sedov"] = {{"shock_radius", detail::number_json(m.shock_radius)},
-                        {"shock_radius_exact", b.shock_radius()},
-                        {"shock_radius_relative_error",
-                         detail::number_json(m.shock_radius / b.shock_radius() - 1.0)},
-                        {"peak_density", detail::number_json(m.peak_density)},
-                        {"peak_radius", detail::number_json(m.peak_radius)},
-                        {"post_shock_density_exact", b.post_shock_density()},
-                        {"definitions",
-                         "hvsph/analysis/blast_profile.hpp, measure_sedov: the median density "
-                         "in bins of spacing/2; the shock where it falls half-way from its peak "
-                         "to the ambient density"}};
+    summary["sedov"] = detail::shock_radius_json(m.shock_radius, b.shock_radius());
+    summary["sedov"].update(
+        {{"peak_density", detail::number_json(m.peak_density)},
+         {"peak_radius", detail::number_json(m.peak_radius)},
+         {"post_shock_density_exact", b.post_shock_density()},
+         {"definitions",
+          "hvsph/analysis/blast_profile.hpp, measure_sedov: the median density "
+          "in bins of spacing/2; the shock where it falls half-way from its peak "
+          "to the ambient density"}});
   }
   if (s.setup && s.setup->type == "noh") {
     const hvsph::NohImplosion n = noh_of(s);
     const int d = s.dimension == "1d" ? 1 : (s.dimension == "rz" ? 2 : 3);
     const hvsph::NohMeasurement m = hvsph::measure_noh(n, solver->particles());
-    summary["noh"] = {{"shock_radius", detail::number_json(m.shock_radius)},
-                      {"shock_radius_exact", n.shock_radius()},
-                      {"shock_radius_relative_error",
-                       detail::number_json(m.shock_radius / n.shock_radius() - 1.0)},
-                      {"post_shock_density", detail::number_json(m.post_shock_density)},
-                      {"post_shock_density_exact", n.post_shock_density(d)},
-                      {"wall_density", detail::number_json(m.wall_density)},
-                      {"wall_energy", detail::number_json(m.wall_energy)},
-                      {"post_shock_energy_exact", n.post_shock_energy()},
-                      {"definitions",
-                       "hvsph/analysis/blast_profile.hpp, measure_noh: the median density over "
-                       "(r_s/4, 3 r_s/4) of the exact shock radius r_s, the shock where the "
-                       "binned profile falls half-way to the exact density ahead of it, the "
-                       "wall the innermost particles"}};
+    summary["noh"] = detail::shock_radius_json(m.shock_radius, n.shock_radius());
+    summary["noh"].update(
+        {{"post_shock_density", detail::number_json(m.post_shock_density)},
+         {"post_shock_density_exact", n.post_shock_density(d)},
+         {"wall_density", detail::number_json(m.wall_density)},
+         {"wall_energy", detail::number_json(m.wall_energy)},
+         {"post_shock_energy_exact", n.post_shock_energy()},
+         {"definitions",
+          "hvsph/analysis/blast_profile.hpp, measure_noh: the median density over "
+          "(r_s/4, 3 r_s/4) of the exact shock radius r_s, the shock where the "
+          "binned profile falls half-way to the exact density ahead of it, the "
+          "wall the innermost particles"}});
   }
   detail::write_json(dir / "summary.json", summary);
   if (!o.quiet) {
