@@ -7,8 +7,9 @@
 #           and the same profile (profile.csv against the example's --output, byte for byte).
 # restart:  the scene with a checkpoint (ARGS), then --restart from DIR/checkpoint_0000.ckp into
 #           DIR-restart: the final snapshot -DFINAL=<snapshot_k.vtu> and the summary's velocities
-#           are the same bit for bit; with -DINTERRUPT=ON also a run interrupted halfway and
-#           continued with the command it prints, in its own directory.
+#           are the same bit for bit; with -DINTERRUPT=ON also the scene's last latest.ckp
+#           continued, and a run interrupted halfway and continued with the command it prints,
+#           in its own directory.
 # threads:  the scene (ARGS) with --threads 1, then --threads 2: the same FINAL snapshot.
 # existing: a second run into DIR exits 2 and leaves summary.json as it was.
 # dry:      --dry-run (ARGS): exit 0, the estimates on stdout, DIR not created, -DEXPECT=<text>
@@ -154,6 +155,24 @@ if(MODE STREQUAL "restart")
   if(NOT INTERRUPT)
     return()
   endif()
+  # latest.ckp, replaced every 100 steps (the scene's checkpoints.every_steps): the last one
+  # continued to the end, bit for bit.
+  file(REMOVE_RECURSE "${DIR}-latest")
+  run_program("${SCENE}" --quiet --output-dir "${DIR}-latest" --restart "${DIR}/latest.ckp")
+  file(SHA256 "${DIR}-latest/${FINAL}" continued)
+  file(READ "${DIR}/latest.ckp.json" latest)
+  string(JSON latest_time GET "${latest}" time)
+  if(NOT rc EQUAL 0 OR NOT whole STREQUAL continued)
+    message(FATAL_ERROR "the restart from latest.ckp (t = ${latest_time}) differs\n${shown}")
+  endif()
+  message(STATUS "latest.ckp at t = ${latest_time} continued: bit for bit")
+  # a checkpoint beside the runner state of another time: refused
+  file(REMOVE_RECURSE "${DIR}-mixed")
+  file(MAKE_DIRECTORY "${DIR}-mixed")
+  file(COPY_FILE "${DIR}/latest.ckp" "${DIR}-mixed/x.ckp")
+  file(COPY_FILE "${DIR}/checkpoint_0000.ckp.json" "${DIR}-mixed/x.ckp.json")
+  run_program("${SCENE}" --quiet --output-dir "${DIR}-mixed/out" --restart "${DIR}-mixed/x.ckp")
+  expect_refused("--restart: the runner state beside the checkpoint is of t = 1.2, the checkpoint of t = ")
   # Interrupted halfway, by the SIGINT that the run raises itself after that step
   # (HVSPH_RUN_INTERRUPT_AT_STEP, the path of a Ctrl-C): exit 130, interrupted.ckp and a summary
   # that says so; the command it prints, run as printed (in the same directory, without

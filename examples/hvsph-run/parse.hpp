@@ -726,8 +726,10 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
   }
   if (s.output_times.empty() && s.end_time > 0.0) s.output_times = {s.end_time};
   if (const Json* c = r.object(doc, "", "checkpoints", false)) {
-    r.only_keys(*c, "checkpoints", {"times"});
+    r.only_keys(*c, "checkpoints", {"times", "every_steps", "every_minutes"});
     s.checkpoint_times = r.times(*c, "checkpoints", "times", s.end_time, s.checkpoint_count);
+    s.checkpoint_every_steps = r.integer(*c, "checkpoints", "every_steps", false, 0, 1);
+    s.checkpoint_every_minutes = r.positive(*c, "checkpoints", "every_minutes", false, 0.0);
   }
   if (!r.issues.empty()) throw SceneError(std::move(r.issues));
   return s;

@@ -278,8 +278,10 @@ inline std::vector<fs::path> outputs_of(const Scene& s, const fs::path& dir) {
     files.push_back(dir / detail::numbered("checkpoint", static_cast<int>(k), "ckp"));
     files.push_back(dir / detail::numbered("checkpoint", static_cast<int>(k), "json"));
   }
-  files.push_back(dir / "interrupted.ckp");
-  files.push_back(dir / "interrupted.ckp.json");
+  for (const char* name : {"interrupted.ckp", "latest.ckp"}) {
+    files.push_back(dir / name);
+    files.push_back(dir / (std::string(name) + ".json"));
+  }
   return files;
 }
 
@@ -399,6 +401,13 @@ int run_scene(const Scene& s, const RunOptions& o) {
     initial = checkpoint.state.initial_budget;
     solver.emplace(hvsph::restore_solver<SolverT>(std::move(checkpoint), materials, interaction));
     particles = solver->particles().size();
+    // the runner state must be the checkpoint's own (not one of another time beside it)
+    const double written_at = solver->time() - origin;
+    if (std::abs(written_at - restart_time) > 1e-9 * std::max(1.0, std::abs(restart_time))) {
+      throw UsageError("--restart: the runner state beside the checkpoint is of t = " +
+                       hvsph::detail::to_text(restart_time) +
+                       ", the checkpoint of t = " + hvsph::detail::to_text(written_at));
+    }
   } else {
     solver.emplace(build_particles<D>(s), materials, interaction, settings_of(s));
     initial = solver->budget();
@@ -465,6 +474,26 @@ int run_scene(const Scene& s, const RunOptions& o) {
   };
   Progress progress(o.quiet, std::max(restart_time, 0.0), s.end_time);
   bool first_step = true;
+  // latest.ckp: every checkpoint_every_steps steps or checkpoint_every_minutes of wall time,
+  // written beside as latest.ckp.tmp and renamed over it (a crash mid-write keeps the last).
+  std::size_t steps_at_latest = solver->steps();
+  auto wall_at_latest = std::chrono::steady_clock::now();
+  const auto keep_latest = [&](const SolverT& sv) {
+    const bool by_steps =
+        s.checkpoint_every_steps > 0 &&
+        sv.steps() - steps_at_latest >= static_cast<std::size_t>(s.checkpoint_every_steps);
+    const auto now = std::chrono::steady_clock::now();
+    const bool by_wall = s.checkpoint_every_minutes > 0.0 &&
+                         std::chrono::duration<double>(now - wall_at_latest).count() >=
+                             60.0 * s.checkpoint_every_minutes;
+    if (!by_steps && !by_wall) return;
+    steps_at_latest = sv.steps();
+    wall_at_latest = now;
+    const fs::path temporary = dir / "latest.ckp.tmp";
+    write_runner_checkpoint(temporary, sv.time() - origin, true);
+    fs::rename(temporary, dir / "latest.ckp");
+    fs::rename(dir / "latest.ckp.tmp.json", dir / "latest.ckp.json");
+  };
   const auto on_step = [&](const SolverT& sv, const hvsph::TimeStepInfo& info) {
     if (first_step) {
       first_step = false;
@@ -472,6 +501,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
     }
     progress.update(sv.time() - origin, sv.steps(), info.dt);
     stop_if_interrupted(sv.steps());
+    keep_latest(sv);
   };
   // What every summary holds, an interrupted run's too.
   const auto summary_of_run = [&] {

@@ -132,6 +132,9 @@ struct Scene {
   bool vtu_binary = true;  //!< output.vtu_format: binary (appended raw data) or ascii
   std::vector<double> checkpoint_times;
   std::optional<int> checkpoint_count;  //!< checkpoint times given as {"count": N}
+  //! latest.ckp, replaced every so many steps or minutes of wall time (0: not)
+  int checkpoint_every_steps = 0;
+  double checkpoint_every_minutes = 0.0;
 
   //! The EOS kind all materials share.
   const std::string& eos() const { return materials.front().eos; }
