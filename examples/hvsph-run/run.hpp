@@ -204,6 +204,62 @@ inline std::string renamed_scheme(std::string name) {
 
 namespace detail {
 
+//! history.csv: the budgets over the run, a row at most every end_time/200 of scene time and at
+//! every output; rewritten whole at each output and at the end, so it is on disk as the run
+//! goes. A restart in place keeps the rows up to its checkpoint's time.
+template <class D>
+class History {
+ public:
+  History(fs::path file, double end_time, double restart_time) : file_(std::move(file)) {
+    spacing_ = end_time / 200.0;
+    std::ifstream in(file_);
+    std::string line;
+    if (restart_time > -std::numeric_limits<double>::infinity() && in && std::getline(in, line)) {
+      while (std::getline(in, line)) {  // the earlier run's rows up to the checkpoint
+        if (std::stod(line.substr(0, line.find(','))) > restart_time) break;
+        rows_.push_back(line);
+      }
+    }
+    next_ = rows_.empty() ? -std::numeric_limits<double>::infinity()
+                          : std::stod(rows_.back().substr(0, rows_.back().find(','))) + spacing_;
+  }
+
+  //! A row for scene time t where the last is at least end_time/200 before it (or `now`).
+  template <class SolverT>
+  void sample(const SolverT& solver, double t, bool now = false) {
+    if (!now && t < next_) return;
+    next_ = t + spacing_;
+    const hvsph::Budget<D> b = solver.budget();
+    std::string row = example::number(t);
+    row += ',';
+    row += std::to_string(solver.steps());
+    std::vector<double> values{solver.last_step().dt, b.mass};
+    for (int d = 0; d < D::dims; ++d) values.push_back(b.momentum[d]);
+    values.insert(values.end(), {b.kinetic, b.internal, b.total_energy()});
+    for (const double v : values) {
+      row += ',';
+      row += example::number(v);
+    }
+    rows_.push_back(row);
+  }
+
+  void write() const {
+    std::ofstream out = hvsph::detail::open_output(file_, "hvsph-run");
+    out << "t,step,dt,mass";
+    const char* names = D::dims == 1 ? "x" : (D::dims == 2 ? "zr" : "xyz");
+    for (int d = 0; d < D::dims; ++d) out << ",momentum_" << names[d];
+    out << ",kinetic,internal,total_energy\n";
+    for (const std::string& row : rows_) out << row << '\n';
+    hvsph::detail::close_output(out, file_, "hvsph-run");
+  }
+
+ private:
+  fs::path file_;
+  double spacing_ = 0.0;
+  double next_ = 0.0;
+  std::vector<std::string> rows_;
+};
+
 //! "12.3 MB" (10^6 bytes), "850 kB".
 inline std::string megabytes(std::size_t bytes) {
   char text[32];
@@ -278,6 +334,7 @@ inline std::vector<fs::path> outputs_of(const Scene& s, const fs::path& dir) {
     files.push_back(dir / detail::numbered("checkpoint", static_cast<int>(k), "ckp"));
     files.push_back(dir / detail::numbered("checkpoint", static_cast<int>(k), "json"));
   }
+  files.push_back(dir / "history.csv");
   for (const char* name : {"interrupted.ckp", "latest.ckp"}) {
     files.push_back(dir / name);
     files.push_back(dir / (std::string(name) + ".json"));
@@ -473,6 +530,8 @@ int run_scene(const Scene& s, const RunOptions& o) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   Progress progress(o.quiet, std::max(restart_time, 0.0), s.end_time);
+  detail::History<D> history(dir / "history.csv", s.end_time,
+                             o.restart ? restart_time : -std::numeric_limits<double>::infinity());
   bool first_step = true;
   // latest.ckp: every checkpoint_every_steps steps or checkpoint_every_minutes of wall time,
   // written beside as latest.ckp.tmp and renamed over it (a crash mid-write keeps the last).
@@ -500,6 +559,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
       progress.note(detail::steps_estimate(info.dt, solver_end - sv.time()));
     }
     progress.update(sv.time() - origin, sv.steps(), info.dt);
+    history.sample(sv, sv.time() - origin);
     stop_if_interrupted(sv.steps());
     keep_latest(sv);
   };
@@ -539,6 +599,8 @@ int run_scene(const Scene& s, const RunOptions& o) {
       }
       if (const int k = detail::index_of(s.output_times, t); k >= 0) {
         write_output(k + 1, t);
+        history.sample(*solver, t, true);
+        history.write();
         char line[160];
         std::snprintf(line, sizeof line, "t = %.6g: wrote output %d (step %zu, dt %.3g, %s)", t,
                       k + 1, solver->steps(), solver->last_step().dt,
@@ -554,6 +616,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
   } catch (const hvsph::SimulationFault& fault) {
     // The run blew up: a summary that says where, then on to the caller, which writes the last
     // good state. Its budgets are of the faulty state (non-finite values are null).
+    history.write();
     Json summary = summary_of_run();
     const hvsph::FaultDetails& where = fault.details();
     summary["failed"] = {{"message", fault.what()},
@@ -569,6 +632,8 @@ int run_scene(const Scene& s, const RunOptions& o) {
     // The step is whole: keep it as a checkpoint (outputs_of lists it, so it replaces only a
     // file that --overwrite or a restart in place allowed) and say how to go on.
     const double t = solver->time() - origin;
+    history.sample(*solver, t, true);
+    history.write();
     const fs::path file = dir / "interrupted.ckp";
     write_runner_checkpoint(file, t, true);
     const std::string command = o.restart_command + " --restart " + shell_word(file.string());
@@ -583,6 +648,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
               << "\nhvsph-run: continue with: " << command << "\n";
     return 128 + stop.signal;
   }
+  history.write();
   progress.finish(solver->time() - origin, solver->steps(), solver->last_step().dt);
   const double wall = wall_time();
 
