@@ -3,7 +3,7 @@
 //! (OMP_NUM_THREADS, omp_set_num_threads); while other processes keep cores busy, the solver
 //! uses only the cores they leave free. With threads waiting for a core that another process
 //! holds, each of the solver's parallel regions ends only when that core comes back, so two
-//! threads beside one busy process on two cores ran 1.8-2.7 times slower than one thread
+//! threads beside one busy process on two cores ran 1.8-3.2 times slower than one thread
 //! (docs/performance.md, "A busy machine"). Results do not depend on the thread count.
 //!
 //! Linux only: the load is the "procs_running" count of /proc/stat (proc(5)) less the running
