@@ -182,8 +182,8 @@ struct BitReader {
   }
 };
 
-//! Inflates a deflate stream of stored and fixed-Huffman blocks (what write_png may write),
-//! from byte `at` of `stream`; returns the byte after it. Counts the fixed blocks.
+//! Inflates a deflate stream of fixed-Huffman blocks (what write_png writes), from byte `at` of
+//! `stream`; returns the byte after it. Counts the blocks.
 std::size_t inflate(const std::vector<std::uint8_t>& stream, std::size_t at,
                     std::vector<std::uint8_t>& out, std::size_t& fixed_blocks) {
   static constexpr int length_base[] = {3,  4,  5,  6,   7,   8,   9,   10,  11, 13,
@@ -198,23 +198,7 @@ std::size_t inflate(const std::vector<std::uint8_t>& stream, std::size_t at,
   for (bool final = false; !final;) {
     final = bits.get(1) == 1;
     const std::uint32_t type = bits.get(2);
-    REQUIRE(type <= 1);  // stored or fixed codes
-    if (type == 0) {
-      if (bits.bit != 0) {
-        bits.bit = 0;
-        ++bits.at;
-      }
-      REQUIRE(bits.at + 4 <= stream.size());
-      const std::uint32_t len = stream[bits.at] | std::uint32_t{stream[bits.at + 1]} << 8;
-      const std::uint32_t nlen = stream[bits.at + 2] | std::uint32_t{stream[bits.at + 3]} << 8;
-      CHECK(nlen == (~len & 0xFFFFu));
-      bits.at += 4;
-      REQUIRE(bits.at + len <= stream.size());
-      out.insert(out.end(), stream.begin() + static_cast<std::ptrdiff_t>(bits.at),
-                 stream.begin() + static_cast<std::ptrdiff_t>(bits.at + len));
-      bits.at += len;
-      continue;
-    }
+    REQUIRE(type == 1);  // fixed Huffman codes, what write_png writes
     ++fixed_blocks;
     for (int symbol = bits.fixed_symbol(); symbol != 256; symbol = bits.fixed_symbol()) {
       if (symbol < 256) {

@@ -422,8 +422,8 @@ TEST_CASE("CellList: a reused search gives the same lists as a fresh one, for an
   std::vector<std::size_t> sequence;
   for (std::size_t k = 0; k < sets.size(); ++k) sequence.push_back(k);
   for (std::size_t k = sets.size(); k-- > 0;) sequence.push_back(k);
-  std::vector<std::vector<std::uint32_t>> reference;  // flattened lists of the 1-thread pass
-  const int threads_before = hvsph::detail::max_threads();
+  std::vector<std::vector<std::uint32_t>> reference;         // flattened lists of the 1-thread pass
+  const int threads_before = hvsph::detail::team_threads();  // no solver here sets a limit
   for (int threads = 1; threads <= 3; ++threads) {
 #if defined(_OPENMP)
     omp_set_num_threads(threads);

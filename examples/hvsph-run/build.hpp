@@ -298,21 +298,24 @@ hvsph::Particles<D> build_particles(const Scene& s) {
       }
     } else {
       with_shape(b, [&](const auto& shape) {
-        // An earlier body's particle inside this one: say which bodies, by name, overlap.
-        for (std::size_t i = 0; i < before; ++i) {
-          if (shape.contains(p.x[i][0] - z, hvsph::detail::axis_distance<D>(p.x[i]))) {
-            const std::size_t j = static_cast<std::size_t>(
-                std::upper_bound(starts.begin(), starts.end(), i) - starts.begin() - 1);
-            throw std::invalid_argument(
-                body_label(s, k) + " overlaps " + body_label(s, j) +
-                " (bodies must not overlap): " + body_label(s, j) + " has a particle at " +
-                hvsph::detail::position_text<D>(p.x[i]) + ", inside " + body_label(s, k));
+        const hvsph::Body<std::decay_t<decltype(shape)>> body{shape,      z,        b.density,
+                                                              b.velocity, b.energy, material};
+        try {
+          hvsph::add_body(p, body, b.spacing);
+        } catch (const std::invalid_argument&) {
+          // add_body found an earlier body's particle inside this one: say, by name, whose
+          for (std::size_t i = 0; i < before; ++i) {
+            if (shape.contains(p.x[i][0] - z, hvsph::detail::axis_distance<D>(p.x[i]))) {
+              const auto j = static_cast<std::size_t>(
+                  std::upper_bound(starts.begin(), starts.end(), i) - starts.begin() - 1);
+              throw std::invalid_argument(
+                  body_label(s, k) + " overlaps " + body_label(s, j) +
+                  " (bodies must not overlap): " + body_label(s, j) + " has a particle at " +
+                  hvsph::detail::position_text<D>(p.x[i]) + ", inside " + body_label(s, k));
+            }
           }
+          throw;  // another of its checks
         }
-        hvsph::add_body(p,
-                        hvsph::Body<std::decay_t<decltype(shape)>>{shape, z, b.density, b.velocity,
-                                                                   b.energy, material},
-                        b.spacing);
       });
     }
     if (b.held) std::fill(p.held.begin() + static_cast<std::ptrdiff_t>(before), p.held.end(), 1);

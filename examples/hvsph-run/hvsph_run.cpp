@@ -147,8 +147,7 @@ int main(int argc, char** argv) {
     options.output_dir = output_dir.empty() ? std::filesystem::path(scene_file).stem()
                                             : std::filesystem::path(output_dir);
     if (!restart.empty()) {
-      std::filesystem::path sidecar = restart;
-      sidecar += ".json";
+      const std::filesystem::path sidecar = runner::detail::sidecar_of(restart);
       for (const std::filesystem::path& f : {std::filesystem::path(restart), sidecar}) {
         if (!std::filesystem::is_regular_file(f)) {
           throw runner::UsageError("--restart: '" + f.string() + "' does not exist");
@@ -158,9 +157,7 @@ int main(int argc, char** argv) {
       try {
         [[maybe_unused]] const nlohmann::json state = nlohmann::json::parse(in);
       } catch (const nlohmann::json::exception& e) {
-        throw runner::UsageError(
-            "--restart: '" + sidecar.string() +
-            "' (the runner state beside the checkpoint): " + runner::detail::json_error_text(e));
+        throw runner::UsageError(runner::detail::sidecar_error(sidecar, e));
       }
       options.restart = restart;
     }

@@ -99,6 +99,19 @@ Json budget_json(const hvsph::Budget<D>& before, const hvsph::Budget<D>& after) 
             {"internal_final", after.internal}}}};
 }
 
+//! The runner state beside a checkpoint: <checkpoint>.json.
+inline fs::path sidecar_of(const fs::path& checkpoint) {
+  fs::path sidecar = checkpoint;
+  sidecar += ".json";
+  return sidecar;
+}
+
+//! --restart's message for a runner state that is no valid JSON or lacks a key.
+inline std::string sidecar_error(const fs::path& sidecar, const std::exception& e) {
+  return "--restart: '" + sidecar.string() +
+         "' (the runner state beside the checkpoint): " + json_error_text(e);
+}
+
 //! A measured shock radius beside the exact one, and its relative error.
 inline Json shock_radius_json(double measured, double exact) {
   return {{"shock_radius", number_json(measured)},
@@ -210,25 +223,28 @@ namespace detail {
 template <class D>
 class History {
  public:
-  History(fs::path file, double end_time, double restart_time) : file_(std::move(file)) {
-    spacing_ = end_time / 200.0;
+  //! restart_time: the checkpoint's scene time (-infinity for a fresh run, which keeps nothing).
+  History(fs::path file, double end_time, double restart_time)
+      : file_(std::move(file)), spacing_(end_time / 200.0) {
     std::ifstream in(file_);
     std::string line;
     if (restart_time > -std::numeric_limits<double>::infinity() && in && std::getline(in, line)) {
       while (std::getline(in, line)) {  // the earlier run's rows up to the checkpoint
-        if (std::stod(line.substr(0, line.find(','))) > restart_time) break;
+        const double t = std::stod(line.substr(0, line.find(',')));
+        if (t > restart_time) break;
         rows_.push_back(line);
+        next_ = t + spacing_;
       }
     }
-    next_ = rows_.empty() ? -std::numeric_limits<double>::infinity()
-                          : std::stod(rows_.back().substr(0, rows_.back().find(','))) + spacing_;
   }
 
-  //! A row for scene time t where the last is at least end_time/200 before it (or `now`).
+  //! A row for scene time t where the last is at least end_time/200 before it (or `now`), once
+  //! a step.
   template <class SolverT>
   void sample(const SolverT& solver, double t, bool now = false) {
-    if (!now && t < next_) return;
+    if ((!now && t < next_) || solver.steps() == last_step_) return;
     next_ = t + spacing_;
+    last_step_ = solver.steps();
     const hvsph::Budget<D> b = solver.budget();
     std::string row = example::number(t);
     row += ',';
@@ -255,8 +271,9 @@ class History {
 
  private:
   fs::path file_;
-  double spacing_ = 0.0;
-  double next_ = 0.0;
+  double spacing_;
+  double next_ = -std::numeric_limits<double>::infinity();
+  std::size_t last_step_ = std::numeric_limits<std::size_t>::max();
   std::vector<std::string> rows_;
 };
 
@@ -288,14 +305,15 @@ inline std::string steps_estimate(double dt, double time_left) {
 //! time they would take at the steps' pace, and the size of the `outputs` snapshots (one is
 //! written to the temporary directory and removed); returns 0.
 template <class SolverT>
-int dry_run_estimate(SolverT& solver, double end, std::size_t outputs, bool vtu) {
+int dry_run_estimate(SolverT& solver, double end, std::size_t outputs, bool vtu,
+                     const hvsph::VtuOptions& format) {
   const std::size_t particles = solver.particles().size();
   const std::size_t bytes = solver.memory_bytes();
   std::size_t snapshot = 0;
   if (vtu) {
     const fs::path file = fs::temp_directory_path() /
                           ("hvsph-run-dry-" + std::to_string(static_cast<long>(getpid())) + ".vtu");
-    hvsph::write_vtu(file, solver.particles(), solver.pressures(solver.particles()));
+    hvsph::write_vtu(file, solver.particles(), solver.pressures(solver.particles()), format);
     snapshot = static_cast<std::size_t>(fs::file_size(file));
     fs::remove(file);
   }
@@ -409,8 +427,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
   double restart_time = -std::numeric_limits<double>::infinity();
   std::size_t particles = 0;
   if (o.restart) {
-    fs::path sidecar = *o.restart;
-    sidecar += ".json";
+    const fs::path sidecar = detail::sidecar_of(*o.restart);
     Json state;
     {
       std::ifstream in(sidecar);
@@ -420,9 +437,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
       try {
         state = Json::parse(in);
       } catch (const Json::exception& e) {
-        throw UsageError(
-            "--restart: '" + sidecar.string() +
-            "' (the runner state beside the checkpoint): " + detail::json_error_text(e));
+        throw UsageError(detail::sidecar_error(sidecar, e));
       }
     }
     try {
@@ -446,8 +461,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
         samples.push_back(c);
       }
     } catch (const Json::exception& e) {
-      throw UsageError("--restart: '" + sidecar.string() +
-                       "' (the runner state beside the checkpoint): " + detail::json_error_text(e));
+      throw UsageError(detail::sidecar_error(sidecar, e));
     }
     hvsph::Checkpoint<D> checkpoint;
     try {
@@ -473,7 +487,9 @@ int run_scene(const Scene& s, const RunOptions& o) {
 
   const double solver_end = origin + s.end_time;  // the solver's time at the scene's end
   const std::size_t outputs = (o.restart ? 0 : 1) + s.output_times.size();
-  if (o.dry_run) return dry_run_estimate(*solver, solver_end, outputs, s.vtu);
+  if (o.dry_run) {
+    return dry_run_estimate(*solver, solver_end, outputs, s.vtu, {.binary = s.vtu_binary});
+  }
   if (!o.quiet) {
     std::fprintf(stderr, "hvsph-run: %zu particles, %s in the solver\n", particles,
                  detail::megabytes(solver->memory_bytes()).c_str());
@@ -520,9 +536,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
                                   {"debris_velocity", c.debris_velocity},
                                   {"debris_mass", c.debris_mass}});
     }
-    fs::path sidecar = file;
-    sidecar += ".json";
-    detail::write_json(sidecar, state);
+    detail::write_json(detail::sidecar_of(file), state);
   };
 
   const auto start = std::chrono::steady_clock::now();
@@ -530,8 +544,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   Progress progress(o.quiet, std::max(restart_time, 0.0), s.end_time);
-  detail::History<D> history(dir / "history.csv", s.end_time,
-                             o.restart ? restart_time : -std::numeric_limits<double>::infinity());
+  detail::History<D> history(dir / "history.csv", s.end_time, restart_time);
   bool first_step = true;
   // latest.ckp: every checkpoint_every_steps steps or checkpoint_every_minutes of wall time,
   // written beside as latest.ckp.tmp and renamed over it (a crash mid-write keeps the last).
@@ -551,7 +564,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
     const fs::path temporary = dir / "latest.ckp.tmp";
     write_runner_checkpoint(temporary, sv.time() - origin, true);
     fs::rename(temporary, dir / "latest.ckp");
-    fs::rename(dir / "latest.ckp.tmp.json", dir / "latest.ckp.json");
+    fs::rename(detail::sidecar_of(temporary), detail::sidecar_of(dir / "latest.ckp"));
   };
   const auto on_step = [&](const SolverT& sv, const hvsph::TimeStepInfo& info) {
     if (first_step) {
@@ -564,7 +577,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
     keep_latest(sv);
   };
   // What every summary holds, an interrupted run's too.
-  const auto summary_of_run = [&] {
+  const auto summary_of_run = [&](double wall) {
     Json summary{{"scene", s.file.string()},
                  {"units",
                   "the scene's own: the library materials' are mm, us, km/s, g/cm3, GPa (so "
@@ -577,7 +590,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
                  {"time", solver->time() - origin},
                  {"particles", particles},
                  {"steps", solver->steps()},
-                 {"wall_time_s", wall_time()},
+                 {"wall_time_s", wall},
                  {"restarted_from", o.restart ? Json(o.restart->string()) : Json(nullptr)},
                  {"budgets", detail::budget_json(initial, solver->budget())}};
     Json spacings = Json::array();
@@ -617,7 +630,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
     // The run blew up: a summary that says where, then on to the caller, which writes the last
     // good state. Its budgets are of the faulty state (non-finite values are null).
     history.write();
-    Json summary = summary_of_run();
+    Json summary = summary_of_run(wall_time());
     const hvsph::FaultDetails& where = fault.details();
     summary["failed"] = {{"message", fault.what()},
                          {"step", where.step},
@@ -637,7 +650,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
     const fs::path file = dir / "interrupted.ckp";
     write_runner_checkpoint(file, t, true);
     const std::string command = o.restart_command + " --restart " + shell_word(file.string());
-    Json summary = summary_of_run();
+    Json summary = summary_of_run(wall_time());
     summary["interrupted"] = {{"signal", signal_name(stop.signal)},
                               {"checkpoint", file.string()},
                               {"restart_command", command}};
@@ -653,8 +666,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
   const double wall = wall_time();
 
   // The summary.
-  Json summary = summary_of_run();
-  summary["wall_time_s"] = wall;
+  Json summary = summary_of_run(wall);
   if (impact) {
     const hvsph::CloudVelocities v = hvsph::cloud_velocities(samples);
     summary["impact"] = {

@@ -26,6 +26,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 #if defined(__linux__)
 #include <unistd.h>
 #endif
@@ -66,11 +67,9 @@ inline bool running_state(std::string_view task_stat) {
 //! counted, while a CPU-bound one, running or ready in every sample, is.
 inline int busy_cores(std::span<const int> others) {
   if (others.empty()) return 0;
-  std::array<int, 16> sorted{};
-  const std::size_t count = std::min(others.size(), sorted.size());
-  std::copy_n(others.begin(), count, sorted.begin());
-  std::sort(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(count));
-  return std::max(0, sorted[(count - 1) / 2]);
+  std::vector<int> sorted(others.begin(), others.end());
+  std::sort(sorted.begin(), sorted.end());
+  return std::max(0, sorted[(sorted.size() - 1) / 2]);
 }
 
 //! The team for `cores` online cores while other processes keep `busy` of them busy: the cores
@@ -92,7 +91,7 @@ class LoadAwareTeam {
     const std::string value = dynamic ? dynamic : "";
     const bool fixed_by_user =
         value == "false" || value == "FALSE" || value == "False" || value == "0";
-    enabled_ = !fixed_by_user && cores() > 1 && machine_running().has_value();
+    enabled_ = !fixed_by_user && can_follow();
   }
 
   //! Samples the load when `interval` has passed since the last sample (cheap otherwise: one
@@ -126,11 +125,14 @@ class LoadAwareTeam {
 
   //! Turns the following on (where it can work) or off (the team is OpenMP's setting again).
   void enable(bool on) {
-    enabled_ = on && cores() > 1 && machine_running().has_value();
+    enabled_ = on && can_follow();
     taken_ = 0;
     team_limit().store(std::numeric_limits<int>::max(), std::memory_order_relaxed);
   }
   bool enabled() const { return enabled_; }
+
+  //! Whether following can work: more than one core, and a /proc/stat to read.
+  static bool can_follow() { return cores() > 1 && machine_running().has_value(); }
 
   //! The online cores of the machine (1 where unknown).
   static int cores() {

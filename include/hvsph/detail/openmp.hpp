@@ -47,7 +47,4 @@ inline int team_threads() {
   return 1;
 #endif
 }
-
-//! Threads a parallel loop may use (team_threads()).
-inline int max_threads() { return team_threads(); }
 }  // namespace hvsph::detail

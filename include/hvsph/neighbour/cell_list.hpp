@@ -253,7 +253,7 @@ class CellList {
     lists_.offsets.resize(n + 1);
     lists_.offsets[0] = 0;
     const std::size_t blocks =
-        std::min<std::size_t>(n, static_cast<std::size_t>(detail::max_threads()));
+        std::min<std::size_t>(n, static_cast<std::size_t>(detail::team_threads()));
     if (last_block_total_.size() != blocks) last_block_total_.assign(blocks, 0);
     std::vector<std::uint64_t> region_start(blocks + 1, 0);
     for (std::size_t b = 0; b < blocks; ++b) {
@@ -416,7 +416,7 @@ class CellList {
     const auto [h_min, h_max] = std::minmax_element(h.begin(), h.end());
     if (*h_min == *h_max) return;  // no pair of unequal h: the narrow lists are complete
     const std::size_t blocks =
-        std::min<std::size_t>(n, static_cast<std::size_t>(detail::max_threads()));
+        std::min<std::size_t>(n, static_cast<std::size_t>(detail::team_threads()));
     const std::uint32_t largest_difference = largest_difference_;
     // narrow_length_[j]: j's narrow codes (the whole list, until the merge)
     narrow_length_.resize(n);
