@@ -180,6 +180,30 @@ void write_summary(const fs::path& file, const Options& o, const hvsph::DebrisCl
   hvsph::detail::close_output(out, file, "debris_cloud");
 }
 
+//! The style of every picture of a run: one window for all, from what the scene knows before
+//! the run, so that a series of cloud_<k>.png can be animated. The cloud's front moves at most at
+//! the impact speed, so the window reaches 5 % beyond the plate's rear face plus velocity × t_end
+//! (and 1 mm), behind the plate 0.4 times as far (the ejecta veil thrown back, the projectile at
+//! t = 0), and out to the plate's resolved radius (more where the image's aspect leaves room).
+//! The legend names the projectile's and the plate's materials.
+template <class D>
+hvsph::SideViewStyle cloud_picture_style(const hvsph::DebrisCloud& scene) {
+  hvsph::SideViewStyle style;
+  style.mirror_axis = D::has_axis;
+  style.margin_fraction = 0.02;
+  style.x_name = "z";
+  style.y_name = D::has_axis ? "r" : "x";
+  style.length_unit = "mm";
+  style.time_unit = "us";
+  style.material_names = {"projectile " + scene.projectile_material,
+                          "plate " + scene.plate_material};
+  const double z_hi = 1.05 * (scene.plate_thickness + scene.velocity * scene.t_end) + 1.0;
+  const double z_lo = -0.4 * z_hi;
+  const double r_hi = 1.05 * std::max(scene.resolved_plate_radius(), 0.5 * scene.diameter);
+  style.window = std::array<double, 4>{z_lo, z_hi, -r_hi, r_hi};
+  return style;
+}
+
 template <class D, class I, class M = hvsph::MieGruneisen>
 int run(const Options& o, const hvsph::DebrisCloudCase& c, const hvsph::DebrisCloud& scene,
         int snapshots) {
@@ -187,6 +211,7 @@ int run(const Options& o, const hvsph::DebrisCloudCase& c, const hvsph::DebrisCl
   hvsph::PvdSeries series(dir / "snapshots.pvd");
   std::vector<double> pressure;
   std::optional<hvsph::FragmentTable<D>> fragments;
+  const hvsph::SideViewStyle picture_style = cloud_picture_style<D>(scene);
   const auto on_snapshot = [&](const auto& solver, double t, int k) {
     const auto& p = solver.particles();
     if (k == snapshots && o.strength) fragments = hvsph::fragment_table(p, 1.5 * scene.spacing);
@@ -202,24 +227,8 @@ int run(const Options& o, const hvsph::DebrisCloudCase& c, const hvsph::DebrisCl
                 << ")\n";
     }
     if (k == snapshots || o.pictures) {
-      hvsph::SideViewStyle style;
-      style.mirror_axis = D::has_axis;
-      // Frame the cloud, not the few stray particles: up to its 99.5 % mass quantile in z.
-      // and wide enough for the plate and 99.5 % of the mass in r.
-      std::vector<std::pair<double, double>> z_mass, r_mass;
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        z_mass.emplace_back(p.x[i][0], p.m[i]);
-        r_mass.emplace_back(p.x[i].tail(D::dims - 1).norm(), p.m[i]);
-      }
-      const double aspect = static_cast<double>(style.height) / style.width;
-      const double z_hi = 1.05 * hvsph::weighted_quantile(z_mass, 0.995) + 1.0;
-      const double z_lo = -0.4 * z_hi;
-      const double r_hi = std::max(
-          0.5 * (z_hi - z_lo) * aspect,
-          1.05 * std::max(scene.resolved_plate_radius(), hvsph::weighted_quantile(r_mass, 0.995)));
-      const double z_mid = 0.5 * (z_lo + z_hi),
-                   z_half = std::max(0.5 * (z_hi - z_lo), r_hi / aspect);
-      style.window = std::array<double, 4>{z_mid - z_half, z_mid + z_half, -r_hi, r_hi};
+      hvsph::SideViewStyle style = picture_style;
+      style.time = t;
       if (o.pictures) {
         std::snprintf(name, sizeof name, "cloud_%04d.png", k);
         hvsph::write_side_view_png(dir / name, p, style);

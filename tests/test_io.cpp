@@ -13,6 +13,7 @@
 #include <hvsph/dimension/axisymmetric.hpp>
 #include <hvsph/dimension/cartesian.hpp>
 #include <hvsph/io/png.hpp>
+#include <hvsph/io/profile_png.hpp>
 #include <hvsph/io/vtk.hpp>
 #include <hvsph/particles.hpp>
 
@@ -503,6 +504,7 @@ TEST_CASE("write_side_view_png shows both materials of an RZ set, mirrored about
   style.width = 300;
   style.height = 200;
   style.mirror_axis = true;
+  style.axes = false;  // the whole image the plot area, the axis line across it
   const fs::path file = dir.path / "side.png";
   hvsph::write_side_view_png(file, p, style);
 
@@ -545,7 +547,7 @@ TEST_CASE("write_side_view_png in 3D draws only the section |x[2]| < h/2") {
   }
   for (double& h : p.h) h = 0.12;
   const fs::path file = dir.path / "section.png";
-  hvsph::write_side_view_png(file, p, {400, 300, 0.05, false, std::nullopt});
+  hvsph::write_side_view_png(file, p, {.width = 400, .height = 300});
   const Png png = parse_png(read_bytes(file));
   CHECK(count(png, hvsph::material_colour(0)) > 0);
   CHECK(count(png, hvsph::material_colour(2)) == 0);
@@ -583,10 +585,294 @@ TEST_CASE("write_png and write_side_view_png refuse bad sizes and name unwritabl
   }
   {
     const Particles<Axisymmetric> p = sample_particles<Axisymmetric>();
-    const std::string what = what_of([&] {
-      hvsph::write_side_view_png(dir.path / "x.png", p, {0, 800, 0.05, false, std::nullopt});
-    });
+    const std::string what = what_of(
+        [&] { hvsph::write_side_view_png(dir.path / "x.png", p, {.width = 0, .height = 800}); });
     CAPTURE(what);
     CHECK(contains(what, "style.width"));
   }
+}
+
+TEST_CASE("the built-in font draws its glyphs pixel for pixel at an integer scale") {
+  // 'A' as the font table draws it, bit 4 of a row the leftmost pixel
+  const hvsph::Glyph a = hvsph::glyph(U'A');
+  CHECK(a.rows == std::array<std::uint8_t, 8>{0b01110, 0b10001, 0b10001, 0b11111, 0b10001, 0b10001,
+                                              0b10001, 0b00000});
+  CHECK(hvsph::glyph(U'g').rows[7] == 0b01110);  // a descender
+  CHECK(hvsph::glyph(U'\u00B5').rows[7] == 0b10000);
+  CHECK(hvsph::glyph(U'\u2603') == hvsph::glyph(U'?'));  // not in the font
+  CHECK(hvsph::decode_utf8("\xC2\xB5s") == std::u32string{U'\u00B5', U's'});
+  CHECK(hvsph::decode_utf8("a\xFF") == std::u32string{U'a', U'?'});
+  CHECK(hvsph::text_width("t = 1", 2) == 2 * (6 * 5 - 1));
+  CHECK(hvsph::text_width("", 3) == 0);
+
+  // "8" at scale 3: each of its set pixels a 3 x 3 block, at (2, 1)
+  hvsph::detail::Canvas canvas(40, 30);
+  canvas.text(2, 1, "8", 3, {0, 0, 0});
+  const hvsph::Glyph eight = hvsph::glyph(U'8');
+  std::size_t set = 0, black = 0;
+  for (int j = 0; j < hvsph::glyph_height; ++j) {
+    for (int i = 0; i < hvsph::glyph_width; ++i) {
+      if (!eight.on(i, j)) continue;
+      ++set;
+      CHECK(canvas.at(2 + 3 * i + 1, 1 + 3 * j + 1) == Rgb{0, 0, 0});
+    }
+  }
+  for (int j = 0; j < canvas.height; ++j) {
+    for (int i = 0; i < canvas.width; ++i) black += canvas.at(i, j) == Rgb{0, 0, 0} ? 1u : 0u;
+  }
+  CHECK(set == 17);  // .###. #...# #...# .###. #...# #...# .###.
+  CHECK(black == 9 * set);
+  // turned a quarter counter-clockwise: the glyph's row 0 (its top) in the leftmost column
+  hvsph::detail::Canvas turned(20, 20);
+  turned.text_up(0, 19, "-", 1, {0, 0, 0});
+  for (int i = 0; i < 5; ++i) CHECK(turned.at(3, 19 - i) == Rgb{0, 0, 0});  // '-' is row 3
+}
+
+TEST_CASE("axes take nice tick steps: 1, 2 or 5 times a power of ten") {
+  CHECK(hvsph::nice_step(10.0, 6) == 2.0);
+  CHECK(hvsph::nice_step(1.57, 5) == 0.5);
+  CHECK(hvsph::nice_step(73.2, 8) == 20.0);
+  CHECK(hvsph::nice_step(8e-3, 5) == doctest::Approx(2e-3).epsilon(1e-12));
+  CHECK(hvsph::nice_step(3.0, 2) == 5.0);
+  CHECK(hvsph::nice_step(0.9, 10) == doctest::Approx(0.1).epsilon(1e-12));
+  CHECK(hvsph::nice_ticks(0.0, 10.0, 6) == std::vector<double>{0, 2, 4, 6, 8, 10});
+  CHECK(hvsph::nice_ticks(-0.37, 1.2, 5) == std::vector<double>{0.0, 0.5, 1.0});
+  CHECK(hvsph::nice_ticks(-52.3, 20.9, 8) == std::vector<double>{-40, -20, 0, 20});
+  const std::vector<double> small = hvsph::nice_ticks(1e-3, 9e-3, 5);
+  REQUIRE(small.size() == 4);
+  CHECK(small[3] == doctest::Approx(8e-3).epsilon(1e-12));
+  CHECK(hvsph::tick_label(0.5, 0.5) == "0.5");
+  CHECK(hvsph::tick_label(-40.0, 20.0) == "-40");
+  CHECK(hvsph::tick_label(small[0], 2e-3) == "0.002");
+  CHECK(hvsph::tick_label(-1e-12, 0.5) == "0.0");
+  CHECK(hvsph::detail::time_label(12.0, "us") == "t = 12.0 us");
+  CHECK(hvsph::detail::time_label(0.8, "us") == "t = 0.800 us");
+  CHECK(contains(what_of([] { hvsph::nice_step(0.0, 5); }), "span must be > 0, got 0"));
+  CHECK(contains(what_of([] { hvsph::nice_ticks(1.0, 1.0, 5); }), "hi must be finite and > lo"));
+  CHECK(contains(what_of([] { hvsph::nice_step(1.0, 1); }), "max_ticks must be >= 2, got 1"));
+}
+
+namespace {
+
+//! One particle of material 1 at (z, r) = (0.5, 0.3) and `others` of material 0 spread
+//! from z = z0, all with a tiny h (each drawn as a disc of one pixel).
+Particles<Axisymmetric> marked_set(int others, double z0) {
+  Particles<Axisymmetric> p;
+  p.add({0.5, 0.3}, {0.0, 0.0}, 1.0, 1.0, 0.0, 1);
+  for (int i = 0; i < others; ++i) {
+    p.add({z0 + 0.1 * i, 0.05 + 0.02 * i}, {0.0, 0.0}, 1.0, 1.0, 0.0, 0);
+  }
+  for (double& h : p.h) h = 1e-6;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("write_side_view_png with a window: the same frame for every particle set") {
+  const TempDir dir;
+  hvsph::SideViewStyle style;
+  style.width = 600;
+  style.height = 400;
+  style.mirror_axis = true;
+  style.window = std::array<double, 4>{-1.0, 2.0, -1.0, 1.0};
+  const Particles<Axisymmetric> a = marked_set(3, -0.8), b = marked_set(12, 0.9);
+  // the frame depends on the window alone, not on the particles' bounds
+  const hvsph::PlotFrame fa = hvsph::side_view_frame(style, {0.0, 0.1, 0.0, 0.1});
+  const hvsph::PlotFrame fb = hvsph::side_view_frame(style, {-5.0, 5.0, -3.0, 3.0});
+  CHECK(fa.left == fb.left);
+  CHECK(fa.right == fb.right);
+  CHECK(fa.x_lo == fb.x_lo);
+  CHECK(fa.y_hi == fb.y_hi);
+  // equal scale on both axes, the window within the plot area
+  CHECK((fa.right + 1 - fa.left) / (fa.x_hi - fa.x_lo) ==
+        doctest::Approx((fa.bottom + 1 - fa.top) / (fa.y_hi - fa.y_lo)));
+  CHECK(fa.x_lo < -1.0);
+  CHECK(fa.x_hi > 2.0);
+  CHECK(fa.y_lo <= -1.0);
+  CHECK(fa.y_hi >= 1.0);
+  CHECK(fa.left > 0);  // room for the y tick labels and name
+  CHECK(fa.bottom < style.height - 20);
+  const int i = static_cast<int>(std::floor(fa.column(0.5)));
+  const int j = static_cast<int>(std::floor(fa.row(0.3)));
+  const int j_mirror = static_cast<int>(std::floor(fa.row(-0.3)));
+  for (const Particles<Axisymmetric>* p : {&a, &b}) {
+    const fs::path file = dir.path / "framed.png";
+    hvsph::write_side_view_png(file, *p, style);
+    const Png png = parse_png(read_bytes(file));
+    REQUIRE(png.width == 600);
+    REQUIRE(png.height == 400);
+    CHECK(png.pixel(std::size_t(i), std::size_t(j)) == hvsph::material_colour(1));
+    CHECK(png.pixel(std::size_t(i), std::size_t(j_mirror)) == hvsph::material_colour(1));
+    CHECK(count(png, hvsph::material_colour(1)) <= 8);  // two discs of radius 1 pixel
+    // the axes: ink left of the plot area (tick labels, the turned "r (mm)") and below it
+    std::size_t left_ink = 0, below_ink = 0;
+    for (std::size_t y = 0; y < png.height; ++y) {
+      for (std::size_t x = 0; x < png.width; ++x) {
+        if (!(png.pixel(x, y) == Rgb{0, 0, 0})) continue;
+        left_ink += x + 1 < std::size_t(fa.left) ? 1u : 0u;
+        below_ink += y > std::size_t(fa.bottom) + 1 ? 1u : 0u;
+      }
+    }
+    CHECK(left_ink > 100);
+    CHECK(below_ink > 100);
+  }
+}
+
+TEST_CASE("write_side_view_png draws the time label and the material legend above the plot") {
+  const TempDir dir;
+  const Particles<Axisymmetric> p = marked_set(5, -0.5);
+  hvsph::SideViewStyle style;
+  style.width = 600;
+  style.height = 400;
+  style.window = std::array<double, 4>{-1.0, 2.0, 0.0, 1.0};
+  const hvsph::PlotFrame plain = hvsph::side_view_frame(style, {});
+  style.time = 12.0;
+  style.material_names = {"projectile", "plate"};
+  const hvsph::PlotFrame labelled = hvsph::side_view_frame(style, {});
+  CHECK(labelled.top > plain.top);  // the band of the label and the legend
+  const fs::path file = dir.path / "legend.png";
+  hvsph::write_side_view_png(file, p, style);
+  const Png png = parse_png(read_bytes(file));
+  // above the plot area: both materials' swatches at the right, the time label's ink at the left
+  std::size_t swatch0 = 0, swatch1 = 0, label_ink = 0;
+  for (std::size_t y = 0; y + 1 < std::size_t(labelled.top); ++y) {
+    for (std::size_t x = 0; x < png.width; ++x) {
+      swatch0 += png.pixel(x, y) == hvsph::material_colour(0) && x > 300 ? 1u : 0u;
+      swatch1 += png.pixel(x, y) == hvsph::material_colour(1) && x > 300 ? 1u : 0u;
+      label_ink += png.pixel(x, y) == Rgb{0, 0, 0} && x < 150 ? 1u : 0u;
+    }
+  }
+  CHECK(swatch0 == 49);  // 7 x 7 at text scale 1
+  CHECK(swatch1 == 49);
+  // the time label "t = 12.0 us" pixel for pixel as the font draws it
+  hvsph::detail::Canvas expected(150, labelled.top - 1);
+  expected.text(labelled.left, 5, "t = 12.0 us", 1, {0, 0, 0});
+  std::size_t expected_ink = 0;
+  for (const std::uint8_t v : expected.rgb) expected_ink += v == 0 ? 1u : 0u;
+  CHECK(label_ink * 3 == expected_ink);
+  CHECK(label_ink > 50);
+  // no names, no time: no band and no swatch above the plot
+  style.time.reset();
+  style.material_names.clear();
+  hvsph::write_side_view_png(file, p, style);
+  const Png bare = parse_png(read_bytes(file));
+  for (std::size_t y = 0; y + 1 < std::size_t(plain.top); ++y) {
+    for (std::size_t x = 0; x < bare.width; ++x) CHECK(bare.pixel(x, y) == Rgb{255, 255, 255});
+  }
+}
+
+namespace {
+
+//! The four panels of a shock tube, from a step profile: dots that wiggle about the exact line.
+std::vector<hvsph::ProfilePanel> step_panels(bool exact) {
+  std::vector<hvsph::ProfilePanel> panels;
+  for (const char* name : {"\xCF\x81", "u", "p", "e"}) {
+    hvsph::ProfilePanel panel;
+    panel.name = name;
+    for (int i = 0; i < 100; ++i) {
+      const double x = -0.5 + 0.01 * i;
+      panel.x.push_back(x);
+      panel.values.push_back((x < 0.0 ? 1.0 : 0.125) + 0.02 * std::sin(40.0 * x));
+    }
+    if (exact) {
+      panel.x_exact = {0.5, -0.5, 0.0, 0.0};  // any order: the line is drawn in order of x
+      panel.exact = {0.125, 1.0, 1.0, 0.125};
+    }
+    panels.push_back(std::move(panel));
+  }
+  return panels;
+}
+
+}  // namespace
+
+TEST_CASE("write_profile_png draws the particles as dots and the exact solution as a line") {
+  const TempDir dir;
+  const fs::path file = dir.path / "profile.png";
+  hvsph::ProfileStyle style;
+  style.width = 640;
+  style.height = 480;
+  style.title = "sod";
+  style.time = 0.2;
+  hvsph::write_profile_png(file, step_panels(true), style);
+  const Png png = parse_png(read_bytes(file));
+  CHECK(png.width == 640);
+  CHECK(png.height == 480);
+  const std::size_t dots = count(png, hvsph::profile_dots_colour);
+  const std::size_t line = count(png, hvsph::profile_line_colour);
+  MESSAGE("dots " << dots << " pixels, line " << line << " pixels");
+  CHECK(dots > 4 * 100 * 5);  // four panels of 100 dots, each several pixels
+  CHECK(line > 4 * 200);      // four panels' lines, each across its panel and down the step
+  std::size_t ink = 0;
+  for (std::size_t y = 0; y < png.height; ++y) {
+    for (std::size_t x = 0; x < png.width; ++x) ink += png.pixel(x, y) == Rgb{0, 0, 0} ? 1 : 0;
+  }
+  CHECK(ink > 2000);  // frames, ticks, labels, title
+
+  // with no exact solution: dots alone, no line and no "exact" in the legend
+  hvsph::write_profile_png(file, step_panels(false), style);
+  const Png alone = parse_png(read_bytes(file));
+  CHECK(count(alone, hvsph::profile_dots_colour) > 4 * 100 * 5);
+  CHECK(count(alone, hvsph::profile_line_colour) == 0);
+
+  // a single panel fills the width
+  const std::vector<hvsph::ProfilePanel> one(1, step_panels(true)[0]);
+  hvsph::write_profile_png(file, one, {.width = 300, .height = 200});
+  const Png single = parse_png(read_bytes(file));
+  CHECK(single.width == 300);
+  CHECK(count(single, hvsph::profile_line_colour) > 0);
+}
+
+TEST_CASE("write_profile_png refuses bad panels and styles, naming the parameter and value") {
+  const TempDir dir;
+  const fs::path file = dir.path / "bad.png";
+  const auto refused = [&](std::vector<hvsph::ProfilePanel> panels, hvsph::ProfileStyle style,
+                           const std::string& part1, const std::string& part2) {
+    const std::string what = what_of([&] { hvsph::write_profile_png(file, panels, style); });
+    CAPTURE(what);
+    CHECK(contains(what, "write_profile_png"));
+    CHECK(contains(what, part1));
+    CHECK(contains(what, part2));
+    CHECK(!fs::exists(file));
+  };
+  std::vector<hvsph::ProfilePanel> short_values = step_panels(true);
+  short_values[1].values.pop_back();
+  refused(short_values, {}, "panels[1].values.size() must be == panels[1].x.size() = 100",
+          "got 99");
+  std::vector<hvsph::ProfilePanel> short_exact = step_panels(true);
+  short_exact[2].exact.push_back(1.0);
+  refused(short_exact, {}, "panels[2].exact.size()", "got 5");
+  std::vector<hvsph::ProfilePanel> not_finite = step_panels(true);
+  not_finite[0].values[3] = std::numeric_limits<double>::quiet_NaN();
+  refused(not_finite, {}, "panels[0].values[3] must be finite", "got nan");
+  std::vector<hvsph::ProfilePanel> infinite_x = step_panels(true);
+  infinite_x[3].x_exact[1] = std::numeric_limits<double>::infinity();
+  refused(infinite_x, {}, "panels[3].x_exact[1] must be finite", "got inf");
+  refused({hvsph::ProfilePanel{}}, {}, "panels[0].x.size()", "got 0");
+  refused({}, {}, "panels.size() must be >= 1", "got 0");
+  refused(step_panels(true), {.width = 0}, "style.width must be > 0", "got 0");
+  refused(step_panels(true), {.width = 300, .height = -2}, "style.height must be > 0", "got -2");
+  hvsph::ProfileStyle bad_time;
+  bad_time.time = std::numeric_limits<double>::infinity();
+  refused(step_panels(true), bad_time, "style.time must be finite", "got inf");
+}
+
+TEST_CASE("write_side_view_png refuses a bad window, text scale or time") {
+  const TempDir dir;
+  const Particles<Axisymmetric> p = marked_set(2, 0.0);
+  hvsph::SideViewStyle style;
+  style.window = std::array<double, 4>{1.0, 1.0, 0.0, 1.0};
+  CHECK(contains(what_of([&] { hvsph::write_side_view_png(dir.path / "x.png", p, style); }),
+                 "style.window[1] must be finite and > style.window[0] = 1, got 1"));
+  style.window = std::array<double, 4>{0.0, 1.0, 0.0, std::nan("")};
+  CHECK(contains(what_of([&] { hvsph::write_side_view_png(dir.path / "x.png", p, style); }),
+                 "style.window[3]"));
+  style.window.reset();
+  style.text_scale = -1;
+  CHECK(contains(what_of([&] { hvsph::write_side_view_png(dir.path / "x.png", p, style); }),
+                 "style.text_scale must be >= 0, got -1"));
+  style.text_scale = 0;
+  style.time = std::nan("");
+  CHECK(contains(what_of([&] { hvsph::write_side_view_png(dir.path / "x.png", p, style); }),
+                 "style.time must be finite, got nan"));
+  CHECK(!fs::exists(dir.path / "x.png"));
 }

@@ -15,7 +15,9 @@
 
 #include "hvsph/concepts.hpp"
 #include "hvsph/detail/checks.hpp"
+#include "hvsph/io/canvas.hpp"
 #include "hvsph/io/output_file.hpp"
+#include "hvsph/io/plot_axes.hpp"
 #include "hvsph/particles.hpp"
 
 namespace hvsph {
@@ -208,14 +210,6 @@ inline void write_png(const std::filesystem::path& file, int width, int height,
   detail::close_output(out, file, "write_png");
 }
 
-//! An 8-bit RGB colour.
-struct Rgb {
-  std::uint8_t r;
-  std::uint8_t g;
-  std::uint8_t b;
-  friend bool operator==(const Rgb&, const Rgb&) = default;
-};
-
 //! Colour of a material in side views: 0 (projectile) dark red, 1 (plate) steel blue, then
 //! goldenrod, forest green, dark violet, dark orange, teal and grey, repeating.
 inline Rgb material_colour(std::uint16_t material) {
@@ -230,64 +224,97 @@ inline Rgb material_colour(std::uint16_t material) {
   return palette[material % palette.size()];
 }
 
-//! Image size and framing of write_side_view_png.
+//! Image size, framing and annotation of write_side_view_png.
 struct SideViewStyle {
   int width = 1200;               //!< image width, pixels
   int height = 800;               //!< image height, pixels
-  double margin_fraction = 0.05;  //!< blank margin on each side, a fraction of width and height
+  double margin_fraction = 0.05;  //!< blank margin on each side, a fraction of the plot area
   bool mirror_axis = false;       //!< also draw each particle at -x[1] (RZ mirrored in the axis)
   //! The region shown, {x0_min, x0_max, x1_min, x1_max}; default: every particle's disc.
-  std::optional<std::array<double, 4>> window;
+  std::optional<std::array<double, 4>> window{};
+  bool axes = true;  //!< a frame with ticks, tick labels and axis names around the plot area
+  std::string length_unit = "mm";  //!< unit of the axes' names, "z (mm)"; empty: none
+  //! Names of coordinates 0 and 1 on the axes; empty: z and r in RZ, x and y otherwise.
+  std::string x_name{}, y_name{};
+  std::optional<double> time{};  //!< "t = 7.2 us" above the plot where given
+  std::string time_unit = "us";  //!< unit of the time label
+  //! Legend names of materials 0, 1, ... (an empty name is left out); no legend when empty.
+  std::vector<std::string> material_names{};
+  int text_scale = 0;  //!< pixels per font pixel; 0: detail::text_scale_for(width, height)
 };
 
 namespace detail {
 
-//! A white RGB image that discs and lines are painted on.
-struct Canvas {
-  int width;
-  int height;
-  std::vector<std::uint8_t> rgb;
+//! The text scale of `style`.
+inline int side_view_text_scale(const SideViewStyle& style) {
+  return style.text_scale > 0 ? style.text_scale : text_scale_for(style.width, style.height);
+}
 
-  Canvas(int w, int h)
-      : width(w),
-        height(h),
-        rgb(3 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 255) {}
-
-  //! Sets pixel (column i, row j from the top).
-  void set(int i, int j, Rgb c) {
-    const std::size_t k = 3 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
-                               static_cast<std::size_t>(i));
-    rgb[k] = c.r;
-    rgb[k + 1] = c.g;
-    rgb[k + 2] = c.b;
-  }
-
-  //! The pixel index in [0, n) that holds coordinate v (pixels), clamped.
-  static int pixel(double v, int n) {
-    return static_cast<int>(std::clamp(std::floor(v), 0.0, static_cast<double>(n - 1)));
-  }
-
-  //! Fills the pixels whose centres lie within `radius` of (x, y), in pixels.
-  void fill_disc(double x, double y, double radius, Rgb c) {
-    const int i1 = pixel(x + radius, width);
-    const int j1 = pixel(y + radius, height);
-    for (int j = pixel(y - radius, height); j <= j1; ++j) {
-      for (int i = pixel(x - radius, width); i <= i1; ++i) {
-        const double dx = i + 0.5 - x;
-        const double dy = j + 0.5 - y;
-        if (dx * dx + dy * dy <= radius * radius) set(i, j, c);
-      }
-    }
-  }
-};
+//! Whether a side view in `style` has a band above the plot (time label or legend).
+inline bool side_view_has_header(const SideViewStyle& style) {
+  return style.time || std::any_of(style.material_names.begin(), style.material_names.end(),
+                                   [](const std::string& n) { return !n.empty(); });
+}
 
 }  // namespace detail
 
+//! The frame of a side view in `style` of the region `bounds` = {x0_min, x0_max, x1_min,
+//! x1_max} (style.window replaces it where given): the plot area, the image without the bands
+//! of the axes and of the time label and legend, shows the region's centre at its centre at
+//! equal scale on both axes, the region fitted within style.margin_fraction of the plot area on
+//! each side. A degenerate region is shown at one pixel per unit. A test can place a coordinate
+//! at its pixel with the frame's column() and row().
+inline PlotFrame side_view_frame(const SideViewStyle& style, std::array<double, 4> bounds) {
+  if (style.window) bounds = *style.window;
+  const int scale = detail::side_view_text_scale(style);
+  PlotFrame f;
+  f.left = 0;
+  f.top = 0;
+  f.right = style.width - 1;
+  f.bottom = style.height - 1;
+  if (style.axes) {
+    f.top = detail::side_view_has_header(style) ? 16 * scale : 6 * scale;
+    f.bottom = style.height - 1 - detail::axes_bottom_band(scale);
+    f.right = style.width - 1 - 12 * scale;
+  } else if (detail::side_view_has_header(style)) {
+    f.top = 16 * scale;
+  }
+  const auto [x_min, x_max, y_min, y_max] = bounds;
+  const double x_centre = 0.5 * (x_min + x_max);
+  const double y_centre = 0.5 * (y_min + y_max);
+  const double inner = 1.0 - 2.0 * style.margin_fraction;
+  // The left band holds the widest y tick label, which depends on the scale: two passes.
+  for (int pass = 0; pass < (style.axes ? 2 : 1); ++pass) {
+    if (style.axes) {
+      const int label = pass == 0 ? text_width("-00.0", scale) : detail::widest_y_label(f, scale);
+      f.left = detail::axes_left_band(scale) + label;
+    }
+    const int w = std::max(1, f.right + 1 - f.left);
+    const int h = std::max(1, f.bottom + 1 - f.top);
+    f.right = f.left + w - 1;
+    f.bottom = f.top + h - 1;
+    const double scale_x =
+        x_max > x_min ? inner * w / (x_max - x_min) : std::numeric_limits<double>::infinity();
+    const double scale_y =
+        y_max > y_min ? inner * h / (y_max - y_min) : std::numeric_limits<double>::infinity();
+    const double s = std::isfinite(std::min(scale_x, scale_y)) ? std::min(scale_x, scale_y) : 1.0;
+    f.x_lo = x_centre - 0.5 * w / s;
+    f.x_hi = x_centre + 0.5 * w / s;
+    f.y_lo = y_centre - 0.5 * h / s;
+    f.y_hi = y_centre + 0.5 * h / s;
+  }
+  return f;
+}
+
 //! Writes a side view of the particles as a PNG: coordinate 0 (z, the impact direction) to the
 //! right, coordinate 1 (r in RZ, y in 2D and 3D) up, at equal scale on both axes, the discs'
-//! bounding box fitted within the margins. Each particle is a disc of radius h/2 (at least one
-//! pixel) in its material_colour on white; in 3D only the section |x[2]| < h/2 is drawn. With
-//! mirror_axis every particle is drawn also at -x[1], and a one-pixel black line marks r = 0.
+//! bounding box (or style.window) fitted within the margins of the plot area (side_view_frame).
+//! Each particle is a disc of radius h/2 (at least one pixel, at most twice the median's) in its
+//! material_colour on white; in 3D only the section |x[2]| < h/2 is drawn. With mirror_axis every
+//! particle is drawn also at -x[1], and a one-pixel black line marks r = 0. With style.axes a
+//! frame with outward ticks at nice steps (nice_ticks), their labels and the axes' names in
+//! style.length_unit; above the plot the time label (style.time) at the left and the legend of
+//! style.material_names at the right.
 //! Throws std::invalid_argument for a bad style or particle field, std::runtime_error naming the
 //! file if it cannot be written.
 template <Dimension D>
@@ -299,6 +326,17 @@ requires(D::dims >= 2) void write_side_view_png(const std::filesystem::path& fil
   detail::require_positive(where, "style.height", style.height);
   detail::require(style.margin_fraction >= 0.0 && style.margin_fraction < 0.5, where,
                   "style.margin_fraction", "in [0, 0.5)", style.margin_fraction);
+  detail::require(style.text_scale >= 0, where, "style.text_scale", ">= 0", style.text_scale);
+  if (style.time) {
+    detail::require(std::isfinite(*style.time), where, "style.time", "finite", *style.time);
+  }
+  if (style.window) {
+    const auto [x0, x1, y0, y1] = *style.window;
+    detail::require(std::isfinite(x0) && std::isfinite(x1) && x1 > x0, where, "style.window[1]",
+                    "finite and > style.window[0] = " + detail::to_text(x0), x1);
+    detail::require(std::isfinite(y0) && std::isfinite(y1) && y1 > y0, where, "style.window[3]",
+                    "finite and > style.window[2] = " + detail::to_text(y0), y1);
+  }
   const std::size_t n = particles.size();
   const std::string rule = "== particles.size() = " + std::to_string(n);
   detail::require(particles.h.size() == n, where, "particles.h.size()", rule, particles.h.size());
@@ -341,29 +379,44 @@ requires(D::dims >= 2) void write_side_view_png(const std::filesystem::path& fil
     y_min = k == 0 ? c.y - c.radius : std::min(y_min, c.y - c.radius);
     y_max = k == 0 ? c.y + c.radius : std::max(y_max, c.y + c.radius);
   }
-  if (style.window) std::tie(x_min, x_max, y_min, y_max) = std::tuple_cat(*style.window);
-  const double inner = 1.0 - 2.0 * style.margin_fraction;
-  const double scale_x = x_max > x_min ? inner * style.width / (x_max - x_min)
-                                       : std::numeric_limits<double>::infinity();
-  const double scale_y = y_max > y_min ? inner * style.height / (y_max - y_min)
-                                       : std::numeric_limits<double>::infinity();
-  const double scale = std::isfinite(std::min(scale_x, scale_y)) ? std::min(scale_x, scale_y) : 1.0;
-  const double x_centre = 0.5 * (x_min + x_max);
-  const double y_centre = 0.5 * (y_min + y_max);
-  const auto column = [&](double x) { return 0.5 * style.width + (x - x_centre) * scale; };
-  const auto row = [&](double y) { return 0.5 * style.height - (y - y_centre) * scale; };
+  const PlotFrame f = side_view_frame(style, {x_min, x_max, y_min, y_max});
+  const double scale = (f.right + 1 - f.left) / (f.x_hi - f.x_lo);  // pixels per unit length
 
   detail::Canvas canvas(style.width, style.height);
   for (const Disc& c : discs) {
-    canvas.fill_disc(column(c.x), row(c.y), std::max(1.0, c.radius * scale), c.colour);
+    canvas.fill_disc(f.column(c.x), f.row(c.y), std::max(1.0, c.radius * scale), c.colour);
   }
   if (style.mirror_axis) {
-    const double axis = row(0.0);
-    if (axis >= 0.0 && axis < style.height) {
+    const double axis = f.row(0.0);
+    if (axis >= f.top && axis < f.bottom + 1) {
       const int j = detail::Canvas::pixel(axis, style.height);
-      for (int i = 0; i < style.width; ++i) canvas.set(i, j, {0, 0, 0});
+      canvas.fill_rect(f.left, j, f.right, j, detail::ink);
     }
   }
+  // What lies outside the plot area is cleared for the axes, the time label and the legend.
+  const Rgb white{255, 255, 255};
+  canvas.fill_rect(0, 0, style.width - 1, f.top - 1, white);
+  canvas.fill_rect(0, f.bottom + 1, style.width - 1, style.height - 1, white);
+  canvas.fill_rect(0, 0, f.left - 1, style.height - 1, white);
+  canvas.fill_rect(f.right + 1, 0, style.width - 1, style.height - 1, white);
+  const int text_scale = detail::side_view_text_scale(style);
+  if (style.axes) {
+    const std::string x_name = !style.x_name.empty() ? style.x_name : D::has_axis ? "z" : "x";
+    const std::string y_name = !style.y_name.empty() ? style.y_name : D::has_axis ? "r" : "y";
+    detail::draw_axes(canvas, f, detail::axis_name(x_name, style.length_unit),
+                      detail::axis_name(y_name, style.length_unit), 3 * text_scale, text_scale);
+  }
+  const int header_top = 5 * text_scale;
+  if (style.time) {
+    canvas.text(f.left, header_top, detail::time_label(*style.time, style.time_unit), text_scale,
+                detail::ink);
+  }
+  std::vector<detail::LegendEntry> legend;
+  for (std::size_t k = 0; k < style.material_names.size(); ++k) {
+    if (style.material_names[k].empty()) continue;
+    legend.push_back({style.material_names[k], material_colour(static_cast<std::uint16_t>(k))});
+  }
+  if (!legend.empty()) detail::draw_legend(canvas, f.right, header_top, legend, text_scale);
   write_png(file, style.width, style.height, canvas.rgb);
 }
 
