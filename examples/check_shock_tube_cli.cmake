@@ -5,8 +5,9 @@
 #
 # ARGS separates the program's arguments with '|'. MODE
 #   good      the run succeeds and OUTPUT starts with the CSV header, then at least one row;
+#             beside it OUTPUT's name with .profile.png for its extension is a 1200 x 900 PNG;
 #   json      the run with --json succeeds and prints one JSON object with every key;
-#   bad       the run exits 2, stderr names OPTION, and OUTPUT is not created;
+#   bad       the run exits 2, stderr names OPTION, and neither OUTPUT nor its picture is created;
 #   existing  OUTPUT exists beforehand, the run (no --overwrite) exits 2 naming --output, and
 #             OUTPUT is unchanged;
 #   fault     the run blows up (ARGS provoke it): exit 1, stderr names the step and the particle,
@@ -19,10 +20,14 @@ set(REQUIRED_VARS PROGRAM MODE OUTPUT)
 include(${CMAKE_CURRENT_LIST_DIR}/cli_check_common.cmake)
 
 set(header "x,rho,u,p,e,rho_exact,u_exact,p_exact")
+set(picture "")  # beside OUTPUT: sod.csv -> sod.profile.png
+if(OUTPUT)
+  cmake_path(REPLACE_EXTENSION OUTPUT LAST_ONLY ".profile.png" OUTPUT_VARIABLE picture)
+endif()
 set(sentinel "pre-existing content, must survive\n")
 
 if(MODE STREQUAL "good")
-  file(REMOVE "${OUTPUT}")
+  file(REMOVE ${OUTPUT} ${picture})
   run_program(--output "${OUTPUT}" --overwrite)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "expected exit 0:\n${shown}")
@@ -44,6 +49,14 @@ if(MODE STREQUAL "good")
   list(LENGTH fields nfields)
   if(NOT nfields EQUAL 8)
     message(FATAL_ERROR "${OUTPUT}: first row '${row}' has ${nfields} fields, expected 8")
+  endif()
+  if(NOT EXISTS "${picture}")
+    message(FATAL_ERROR "no profile picture ${picture}:\n${shown}")
+  endif()
+  # the PNG signature, then IHDR's length, type, width 1200 and height 900
+  file(READ "${picture}" head HEX LIMIT 24)
+  if(NOT head STREQUAL "89504e470d0a1a0a0000000d49484452000004b000000384")
+    message(FATAL_ERROR "${picture} does not start as a 1200 x 900 PNG: ${head}")
   endif()
   foreach(word "L1 rho" "L1 u" "L1 p" "steps" "exact p*")
     string(FIND "${out}" "${word}" at)
@@ -69,11 +82,11 @@ elseif(MODE STREQUAL "json")
     message(FATAL_ERROR "JSON l1_rho is ${type} (${l1_rho}), expected a number\n${shown}")
   endif()
 elseif(MODE STREQUAL "bad")
-  file(REMOVE "${OUTPUT}")
+  file(REMOVE ${OUTPUT} ${picture})
   run_program(--output "${OUTPUT}")
   expect_refused()
-  if(EXISTS "${OUTPUT}")
-    message(FATAL_ERROR "a bad run created ${OUTPUT}:\n${shown}")
+  if(EXISTS "${OUTPUT}" OR EXISTS "${picture}")
+    message(FATAL_ERROR "a bad run created ${OUTPUT} or ${picture}:\n${shown}")
   endif()
 elseif(MODE STREQUAL "existing")
   file(WRITE "${OUTPUT}" "${sentinel}")

@@ -1,6 +1,6 @@
 // 1D shock tube: runs one Riemann problem of two ideal gases with a chosen pair interaction and
 // compares it with the exact solution.
-//   shock_tube --case sod --interaction riemann2 --output sod.csv
+//   shock_tube --case sod --interaction riemann2 --output sod.csv   (and sod.profile.png)
 //   shock_tube --case seed --particles 1600 --json
 // A case (hvsph::shock_tube_cases()) sets every physical option; options given explicitly
 // override it. Exit status: 0 on success, 2 on a bad option (nothing is run or written), 1 when
@@ -9,6 +9,7 @@
 // <output>.last_good.csv (id,x,rho,u,p,e,m,h,material,held; never replacing a file without
 // --overwrite).
 #include "cli_text.hpp"
+#include "profile_picture.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -125,6 +126,11 @@ void check_output(const std::string& output, bool overwrite) {
   }
 }
 
+//! The profile picture written beside --output FILE.csv: FILE.profile.png.
+std::string picture_of(const std::string& output) {
+  return std::filesystem::path(output).replace_extension(".profile.png").string();
+}
+
 void write_csv(const std::string& output, bool overwrite, const hvsph::ShockTubeResult& r) {
   check_output(output, overwrite);  // again, in case the file appeared during the run
   std::ofstream out(output, std::ios::trunc);
@@ -211,7 +217,8 @@ int main(int argc, char** argv) {
                      " (riemann2 = reconstructed, -kc = kinematic continuity)")
       ->capture_default_str();
   app.add_option("--output", output,
-                 "CSV of the particles in the domain: x,rho,u,p,e,rho_exact,u_exact,p_exact")
+                 "CSV of the particles in the domain: x,rho,u,p,e,rho_exact,u_exact,p_exact; "
+                 "beside it FILE.profile.png, their profiles against the exact solution")
       ->type_name("FILE.csv");
   app.add_flag("--overwrite", overwrite, "Allow replacing an existing --output file");
   app.add_option("--eta", settings.eta, "Smoothing rule h = ETA (m/rho)")
@@ -282,7 +289,10 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(option_message(e.what(), app, case_name));
     }
-    if (given("--output")) check_output(output, overwrite);
+    if (given("--output")) {
+      check_output(output, overwrite);
+      check_output(picture_of(output), overwrite);
+    }
   } catch (const UsageError& e) {
     std::cerr << "shock_tube: " << e.what() << "\n";
     return 2;
@@ -291,7 +301,13 @@ int main(int argc, char** argv) {
   try {
     const hvsph::ExactRiemann exact = tube.exact();
     const hvsph::ShockTubeResult r = interaction->run(tube, settings);
-    if (!output.empty()) write_csv(output, overwrite, r);
+    if (!output.empty()) {
+      write_csv(output, overwrite, r);
+      example::write_profile_picture(picture_of(output), example::shock_tube_panels(tube, r),
+                                     case_name + ", " + interaction->name + ", " +
+                                         std::to_string(r.x.size()) + " particles in [A, B]",
+                                     tube.t_end);
+    }
     std::ostringstream s;
     if (json) {
       // Names come from the fixed case/interaction tables, so they need no escaping.
@@ -325,7 +341,7 @@ int main(int argc, char** argv) {
         << std::defaultfloat << std::setprecision(10) << "exact p*       " << exact.p_star()
         << (exact.vacuum() ? "  (vacuum)" : "") << "\n"
         << "exact u*       " << exact.u_star() << "\n";
-      if (!output.empty()) s << "output         " << output << "\n";
+      if (!output.empty()) s << "output         " << output << ", " << picture_of(output) << "\n";
     }
     std::cout << s.str();
   } catch (const UsageError& e) {
