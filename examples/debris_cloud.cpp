@@ -42,6 +42,7 @@ struct Options {
   bool overwrite = false;
   bool quiet = false;
   bool pictures = false;         // cloud_<k>.png at every snapshot, not only cloud.png at the end
+  int picture_width = 1200;      // pixels; the height two thirds of it
   bool strength = false;         // solids with strength (--strength-model picks the model)
   std::string failure = "none";  // with strength: none or spall (PersistentSpall)
   hvsph::SolverSettings settings = hvsph::debris_cloud_settings();
@@ -187,8 +188,10 @@ void write_summary(const fs::path& file, const Options& o, const hvsph::DebrisCl
 //! t = 0), and out to the plate's resolved radius (more where the image's aspect leaves room).
 //! The legend names the projectile's and the plate's materials.
 template <class D>
-hvsph::SideViewStyle cloud_picture_style(const hvsph::DebrisCloud& scene) {
+hvsph::SideViewStyle cloud_picture_style(const hvsph::DebrisCloud& scene, int width) {
   hvsph::SideViewStyle style;
+  style.width = width;
+  style.height = 2 * width / 3;
   style.mirror_axis = D::has_axis;
   style.margin_fraction = 0.02;
   style.x_name = "z";
@@ -211,7 +214,7 @@ int run(const Options& o, const hvsph::DebrisCloudCase& c, const hvsph::DebrisCl
   hvsph::PvdSeries series(dir / "snapshots.pvd");
   std::vector<double> pressure;
   std::optional<hvsph::FragmentTable<D>> fragments;
-  const hvsph::SideViewStyle picture_style = cloud_picture_style<D>(scene);
+  const hvsph::SideViewStyle picture_style = cloud_picture_style<D>(scene, o.picture_width);
   const auto on_snapshot = [&](const auto& solver, double t, int k) {
     const auto& p = solver.particles();
     if (k == snapshots && o.strength) fragments = hvsph::fragment_table(p, 1.5 * scene.spacing);
@@ -340,7 +343,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--overwrite", o.overwrite, "Allow replacing files in --output-dir");
   app.add_flag("--quiet", o.quiet, "No progress lines on stderr");
-  app.add_flag("--pictures", o.pictures, "Also write cloud_<k>.png at every snapshot");
+  app.add_flag("--pictures", o.pictures,
+               "Also write cloud_<k>.png at every snapshot (all in the frame of cloud.png)");
+  app.add_option("--picture-width", o.picture_width,
+                 "Width of cloud.png and cloud_<k>.png (the height two thirds of it)")
+      ->type_name("PIXELS")
+      ->capture_default_str();
   app.add_flag("--strength", o.strength,
                "Solids with strength (docs/physics.md section 8), with --interaction standard or "
                "riemann-hybrid-nc: elastic-perfectly plastic by default (--strength-model)");
@@ -392,6 +400,10 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("--failure " + o.failure + ": needs --strength");
     }
     const int snapshots = given("--snapshots") ? o.snapshots : c.snapshots;
+    if (o.picture_width < 150) {
+      throw std::invalid_argument("--picture-width must be >= 150, got " +
+                                  std::to_string(o.picture_width));
+    }
     if (snapshots < 1) {
       throw std::invalid_argument("--snapshots must be >= 1, got " + std::to_string(snapshots));
     }

@@ -70,7 +70,7 @@ inline void write_profile_png(const std::filesystem::path& file,
   bool any_line = false;
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const ProfilePanel& p = panels[k];
-    const std::string name = "panels[" + std::to_string(k) + "]";
+    const std::string name = std::string("panels[").append(std::to_string(k)).append("]");
     detail::require(p.values.size() == p.x.size(), where, name + ".values.size()",
                     "== " + name + ".x.size() = " + std::to_string(p.x.size()), p.values.size());
     detail::require(p.exact.size() == p.x_exact.size(), where, name + ".exact.size()",
@@ -83,9 +83,12 @@ inline void write_profile_png(const std::filesystem::path& file,
     const auto take = [&](const std::vector<double>& xs, const std::vector<double>& ys,
                           const char* xs_name, const char* ys_name) {
       for (std::size_t i = 0; i < xs.size(); ++i) {
-        const std::string at = "[" + std::to_string(i) + "]";
-        detail::require(std::isfinite(xs[i]), where, name + "." + xs_name + at, "finite", xs[i]);
-        detail::require(std::isfinite(ys[i]), where, name + "." + ys_name + at, "finite", ys[i]);
+        for (const auto& [v, v_name] : {std::pair{xs[i], xs_name}, std::pair{ys[i], ys_name}}) {
+          if (std::isfinite(v)) continue;
+          std::string parameter = name;  // built by appending: g++ 12's -Wrestrict misfires on +
+          parameter.append(".").append(v_name).append("[").append(std::to_string(i)).append("]");
+          detail::require(false, where, parameter, "finite", v);
+        }
         x = {std::min(x.lo, xs[i]), std::max(x.hi, xs[i])};
         y = {std::min(y.lo, ys[i]), std::max(y.hi, ys[i])};
       }
