@@ -184,6 +184,7 @@ if(HVSPH_BUILD_TESTS AND TARGET debris_cloud)
     "spacing_over_diameter:diameter must be >= spacing 12, got 9.6:--spacing|12"
     "projectile_cube:projectile must be sphere, cylinder, rod or disk, got cube:--projectile|cube"
     "snapshots:--snapshots:--snapshots|0"
+    "picture_width:--picture-width must be >= 150, got 100:--picture-width|100"
     "cfl:--cfl:--cfl|0"
     "integrator:--integrator must be ssp_rk2, leapfrog or ssp_rk3, got 'verlet':--integrator|verlet"
     "strength_riemann:--strength:--strength|--interaction|riemann-nc"

@@ -4,7 +4,8 @@
 # debris:   the scene at reduced resolution (ARGS) and -DEXAMPLE=<debris_cloud> with
 #           -DEXAMPLE_ARGS=<a|b|c> give the same cloud velocities (summary.json, to the last digit).
 # tube:     the scene (ARGS) and -DEXAMPLE=<shock_tube> with EXAMPLE_ARGS give the same L1 errors
-#           and the same profile (profile.csv against the example's --output, byte for byte).
+#           and the same profile (profile.csv against the example's --output, byte for byte);
+#           profile.png is a 1200 x 900 PNG.
 # restart:  the scene with a checkpoint (ARGS), then --restart from DIR/checkpoint_0000.ckp into
 #           DIR-restart: the final snapshot -DFINAL=<snapshot_k.vtu> and the summary's velocities
 #           are the same bit for bit; with -DINTERRUPT=ON also the scene's last latest.ckp
@@ -20,7 +21,7 @@
 # setup:    the scene (ARGS) runs with the compiled scheme -DSCHEME=<name>; the summary has
 #           -DKEY=<sedov|noh> with its exact and measured values (the measured shock radius
 #           within -DRADIUS_TOLERANCE=<fraction> of the exact one where given), the mass budget
-#           holds to 1e-12 and every snapshot of the series exists.
+#           holds to 1e-12, every snapshot of the series exists and a 1d run wrote profile.png.
 set(CHECK_NAME check_hvsph_run_cli)
 set(REQUIRED_VARS PROGRAM MODE SCENE DIR)
 include(${CMAKE_CURRENT_LIST_DIR}/../cli_check_common.cmake)
@@ -104,7 +105,7 @@ endif()
 
 if(MODE STREQUAL "tube")
   string(REPLACE "|" ";" example_args "${EXAMPLE_ARGS}")
-  file(REMOVE "${DIR}-example.csv")
+  file(REMOVE "${DIR}-example.csv" "${DIR}-example.profile.png")
   execute_process(COMMAND "${EXAMPLE}" ${example_args} --json --output "${DIR}-example.csv"
     RESULT_VARIABLE erc OUTPUT_VARIABLE eout ERROR_VARIABLE eerr)
   if(NOT erc EQUAL 0)
@@ -122,6 +123,11 @@ if(MODE STREQUAL "tube")
   file(READ "${DIR}-example.csv" theirs)
   if(NOT ours STREQUAL theirs)
     message(FATAL_ERROR "profile.csv differs from the shock_tube example's --output")
+  endif()
+  # the PNG signature, then IHDR's length, type, width 1200 and height 900
+  file(READ "${DIR}/profile.png" head HEX LIMIT 24)
+  if(NOT head STREQUAL "89504e470d0a1a0a0000000d49484452000004b000000384")
+    message(FATAL_ERROR "${DIR}/profile.png does not start as a 1200 x 900 PNG: ${head}")
   endif()
   return()
 endif()
@@ -276,6 +282,13 @@ if(MODE STREQUAL "setup")
     message(STATUS "${KEY}: measured shock radius off the exact one by ${off}")
     if(off GREATER RADIUS_TOLERANCE OR off LESS -${RADIUS_TOLERANCE})
       message(FATAL_ERROR "the measured shock radius is off by ${off}, more than ${RADIUS_TOLERANCE}")
+    endif()
+  endif()
+  string(JSON dimension ERROR_VARIABLE no_dimension GET "${summary}" dimension)
+  if(dimension STREQUAL "1d")  # a 1d run's profile.png, the particles alone or with the exact
+    file(READ "${DIR}/profile.png" head HEX LIMIT 24)
+    if(NOT head STREQUAL "89504e470d0a1a0a0000000d49484452000004b000000384")
+      message(FATAL_ERROR "${DIR}/profile.png does not start as a 1200 x 900 PNG: ${head}")
     endif()
   endif()
   file(READ "${DIR}/snapshots.pvd" pvd)

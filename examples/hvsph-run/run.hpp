@@ -33,6 +33,7 @@
 #include "build.hpp"
 #include "interrupt.hpp"
 #include "parse.hpp"
+#include "profile.hpp"
 #include "progress.hpp"
 #include "scene.hpp"
 
@@ -344,6 +345,7 @@ int dry_run_estimate(SolverT& solver, double end, std::size_t outputs, bool vtu,
 inline std::vector<fs::path> outputs_of(const Scene& s, const fs::path& dir) {
   std::vector<fs::path> files{dir / "summary.json", dir / "snapshots.pvd", dir / "last_good.vtu"};
   if (s.setup && s.setup->type == "shock-tube") files.push_back(dir / "profile.csv");
+  if (s.dimension == "1d") files.push_back(dir / "profile.png");
   for (std::size_t k = 0; k <= s.output_times.size(); ++k) {
     files.push_back(dir / detail::numbered("snapshot", static_cast<int>(k), "vtu"));
     files.push_back(dir / detail::numbered("snapshot", static_cast<int>(k), "csv"));
@@ -686,9 +688,13 @@ int run_scene(const Scene& s, const RunOptions& o) {
          "Characteristic points)"}};
   }
   if constexpr (std::is_same_v<D, hvsph::Line>) {
+    std::optional<hvsph::ShockTube> picture_tube;  // profile.png's exact solution
+    std::optional<hvsph::ShockTubeResult> picture_result;
     if (s.setup && s.setup->type == "shock-tube") {
       const hvsph::ShockTube tube = shock_tube_of(s);
       const hvsph::ShockTubeResult r = hvsph::shock_tube_result(tube, *solver, initial, wall);
+      picture_tube = tube;
+      picture_result = r;
       summary["shock_tube"] = {{"l1_rho", detail::number_json(r.l1_rho)},
                                {"l1_u", detail::number_json(r.l1_u)},
                                {"l1_p", detail::number_json(r.l1_p)},
@@ -709,6 +715,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
       }
       hvsph::detail::close_output(out, file, "hvsph-run");
     }
+    write_profile_picture(dir, s, *solver, picture_tube, picture_result);
   }
   if (s.setup && s.setup->type == "sedov") {
     const hvsph::SedovBlast b = sedov_of(s);
