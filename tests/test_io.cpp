@@ -5,7 +5,10 @@
 // check values; a PNG parsed here byte by byte has a valid signature, IHDR, chunk CRCs, stored
 // deflate blocks that concatenate to the filtered rows and a matching Adler-32; a side view of
 // a two-material RZ set shows both material colours and the axis, and a 3D view only the
-// section; bad sizes and unwritable files are refused with messages naming them.
+// section; the built-in font draws its glyphs pixel for pixel, axes take 1-2-5 tick steps, a
+// side view with a window puts a coordinate at the same pixel for any particle set and draws the
+// time label and the legend above the plot, a profile plot has its dots and its exact line; bad
+// sizes, values and unwritable files are refused with messages naming them.
 #include <doctest/doctest.h>
 
 #include "support.hpp"
