@@ -327,6 +327,14 @@ const std::vector<BadInput>& bad_inputs() {
        },
        "add_body (Sphere, material 0, z in [0.5, 1.5]): particles.x[30] (material 1) must be "
        "outside the body (bodies must not overlap), got (z, r) = (0.7, 0.1)"},
+      {"`add_body` of a sphere at z = 0.5 into particles that hold a plate at z = 0, in 2D planar",
+       [] {
+         Particles<hvsph::Plane> p;
+         hvsph::add_body(p, plate_at(0.0), 0.2);
+         hvsph::add_body(p, sphere_at(0.5), 0.2);
+       },
+       "add_body (Sphere, material 0, z in [0.5, 1.5]): particles.x[68] (material 1) must be "
+       "outside the body (bodies must not overlap), got (z, y) = (0.7, -0.3)"},
       {"`impact_scene` with gap -0.1 (projectile inside the plate)",
        [] {
          const hvsph::Material& al = hvsph::find_material("al6061-t6");

@@ -1,10 +1,10 @@
-// Tests of the body builders (scene/bodies.hpp) in RZ and 3D: lattice masses against ρ·volume
-// for spheres, cylinders and plates; every RZ radius > 0 and no 3D particle on the axis; no two
-// particles of a body (nor of projectile and plate) closer than the spacing; a sphere's lattice
-// symmetric about its centre (centre of mass on the axis, at the centre); particle_count equal
-// to what is built; the impact scene's placement (projectile at z < 0, plate within [0, t]),
-// materials, densities, energies and velocities; and bad input rejected with messages that name
-// the parameter and its value.
+// Tests of the body builders (scene/bodies.hpp) in RZ, 2D planar and 3D: lattice masses against
+// ρ·volume (2D: ρ·section area) for spheres, cylinders and plates; every RZ radius > 0 and no 3D
+// particle on the axis; no two particles of a body (nor of projectile and plate) closer than the
+// spacing; a sphere's lattice symmetric about its centre (centre of mass on the axis, at the
+// centre); particle_count equal to what is built; the impact scene's placement (projectile at z <
+// 0, plate within [0, t]), materials, densities, energies and velocities; and bad input rejected
+// with messages that name the parameter and its value.
 #include <doctest/doctest.h>
 
 #include "support.hpp"
@@ -28,6 +28,7 @@ using hvsph::Axisymmetric;
 using hvsph::Body;
 using hvsph::Cylinder;
 using hvsph::Particles;
+using hvsph::Plane;
 using hvsph::Plate;
 using hvsph::Space;
 using hvsph::Sphere;
@@ -66,8 +67,9 @@ double min_cross_distance(const Particles<D>& p) {
   return best;
 }
 
-//! Distance of a particle from the z axis: r in RZ, sqrt(x² + y²) in 3D.
-double axis_distance(const Axisymmetric::Vector& x) { return x[1]; }
+//! Distance of a particle from the z axis: |r| in RZ, |y| in 2D (the same vector type), sqrt(x² +
+//! y²) in 3D.
+double axis_distance(const Axisymmetric::Vector& x) { return std::abs(x[1]); }  // RZ and 2D
 double axis_distance(const Space::Vector& x) { return std::hypot(x[1], x[2]); }
 
 template <class D, class S>
@@ -79,7 +81,8 @@ Particles<D> built(const Body<S>& body, double dx = spacing) {
 
 template <class D, class S>
 double mass_error(const Body<S>& body, double dx = spacing) {
-  return std::abs(total_mass(built<D>(body, dx)) - body.mass()) / body.mass();
+  const double exact = D::dims == 2 && !D::has_axis ? body.mass_per_depth() : body.mass();
+  return std::abs(total_mass(built<D>(body, dx)) - exact) / exact;
 }
 
 }  // namespace
@@ -156,8 +159,26 @@ TEST_CASE("3D masses: within 1 % at D/48 for sphere, cylinder and plate") {
   CHECK(error_plate < 0.01);
 }
 
+TEST_CASE("2D planar masses: exact for rectangles, < 1 % for a disk at D/48") {
+  // The sections of a cylinder and a plate whose sizes are multiples of Δ are unions of whole
+  // square cells of mass ρΔ² (per unit depth), so the sum is ρ A to round-off; a disk's section
+  // has the midpoint rule's boundary error of a circle, < 1 % at D = 48Δ.
+  CHECK(Sphere{10.0}.section_area() == doctest::Approx(25.0 * std::numbers::pi));
+  CHECK(Cylinder{2.0, 8.0}.section_area() == doctest::Approx(16.0));
+  CHECK(Plate{2.0, 40.0}.section_area() == doctest::Approx(160.0));
+  CHECK(mass_error<Plane>(Body<Cylinder>{Cylinder{4.8, 9.6}, -12.0, rho, 6.7}) < 1e-12);
+  CHECK(mass_error<Plane>(Body<Plate>{Plate{2.0, 20.0}, 0.0, rho}) < 1e-12);
+  const double error_disk = mass_error<Plane>(Body<Sphere>{Sphere{48 * spacing}, -10.0, rho});
+  MESSAGE("2D disk mass error at D/48: " << error_disk);
+  CHECK(error_disk < 0.01);
+  // symmetric under y → -y: as many particles on each side, none on the axis
+  const Particles<Plane> p = built<Plane>(Body<Sphere>{Sphere{10.3 * spacing}, 0.0, rho});
+  const auto above = std::count_if(p.x.begin(), p.x.end(), [](const auto& x) { return x[1] > 0; });
+  CHECK(2 * static_cast<std::size_t>(above) == p.size());
+}
+
 TEST_CASE_TEMPLATE("no particle on the axis, none closer than the spacing, counts match", D,
-                   Axisymmetric, Space) {
+                   Axisymmetric, Plane, Space) {
   // Small bodies (brute-force distances), on and off lattice multiples.
   const std::vector<Body<hvsph::ProjectileShape>> bodies{
       {Sphere{10 * spacing}, 0.3, rho, 1.0, 0.0, 3},
@@ -180,7 +201,8 @@ TEST_CASE_TEMPLATE("no particle on the axis, none closer than the spacing, count
     }
     CHECK(inside);
     CHECK(fields);
-    // RZ: r ≥ Δ/2 > 0; 3D: the nearest cell centres are at (±Δ/2, ±Δ/2), √2 Δ/2 from the axis.
+    // RZ and 2D: |r| ≥ Δ/2 > 0; 3D: the nearest cell centres are at (±Δ/2, ±Δ/2), √2 Δ/2 from the
+    // axis.
     CHECK(nearest_axis >= 0.5 * spacing * (1 - 1e-12));
     CHECK(nearest_axis > 0.0);
     CHECK(min_pair_distance(p) >= 0.99 * spacing);
@@ -191,7 +213,8 @@ TEST_CASE_TEMPLATE("no particle on the axis, none closer than the spacing, count
   CHECK(min_pair_distance(p) >= 0.99 * spacing);
 }
 
-TEST_CASE_TEMPLATE("a sphere's lattice is symmetric about its centre", D, Axisymmetric, Space) {
+TEST_CASE_TEMPLATE("a sphere's lattice is symmetric about its centre", D, Axisymmetric, Plane,
+                   Space) {
   for (const double diameter : {10 * spacing, 10.3 * spacing, 17.77 * spacing}) {
     CAPTURE(diameter);
     const Body<Sphere> body{Sphere{diameter}, -3.21, rho, 6.7};
@@ -212,16 +235,15 @@ TEST_CASE_TEMPLATE("a sphere's lattice is symmetric about its centre", D, Axisym
     // The outer layers are between Δ/4 and 3Δ/4 inside the poles.
     CHECK(z_min - body.z >= 0.25 * spacing * (1 - 1e-12));
     CHECK(z_min - body.z <= 0.75 * spacing * (1 + 1e-12));
-    if constexpr (D::dims == 3) {
-      // 3D: the lattice is symmetric under x → -x and y → -y: centre of mass on the axis.
-      CHECK(std::abs(moment[1]) / mass <= 1e-12 * diameter);
-      CHECK(std::abs(moment[2]) / mass <= 1e-12 * diameter);
+    if constexpr (!D::has_axis) {
+      // 2D and 3D: the lattice is symmetric under each y → -y: centre of mass on the axis.
+      for (int d = 1; d < D::dims; ++d) CHECK(std::abs(moment[d]) / mass <= 1e-12 * diameter);
     }
   }
 }
 
 TEST_CASE_TEMPLATE("impact_scene: projectile behind the plate, materials and velocities", D,
-                   Axisymmetric, Space) {
+                   Axisymmetric, Plane, Space) {
   const hvsph::Material& al2024 = hvsph::find_material("al2024-t4");
   const hvsph::Material& al6061 = hvsph::find_material("al6061-t6");
   const double velocity = 6.7;

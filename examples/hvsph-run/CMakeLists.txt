@@ -3,12 +3,10 @@
 # shock_tube examples). The scenes it documents are in examples/scenes/, its own test data here:
 # bad-scenes/ (refused scene files) and test-scenes/.
 
-# The scene format is JSON, read with nlohmann-json; without it hvsph-run is not built.
-find_package(nlohmann_json 3.10 QUIET)
-if(NOT nlohmann_json_FOUND)
-  message(STATUS "hvsph: nlohmann-json not found (Debian: nlohmann-json3-dev), not building hvsph-run")
-  return()
-endif()
+# The scene format is JSON, read with nlohmann-json (Debian: nlohmann-json3-dev, which
+# .ci/install-deps installs): required with the examples, so that hvsph-run is always built and
+# installed with them.
+find_package(nlohmann_json 3.10 REQUIRED)
 
 # The main program, the dispatch table and one translation unit of solver specialisations per
 # geometry.
@@ -16,13 +14,12 @@ hvsph_add_example(hvsph_run)
 target_sources(hvsph_run PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/schemes.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/schemes_1d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/schemes_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/schemes_rz.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/schemes_3d.cpp)
 target_link_libraries(hvsph_run PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(hvsph_run PROPERTIES OUTPUT_NAME hvsph-run)
-# OPTIONAL: installing a tree in which hvsph-run was not built (only the library and tests, as
-# the consumer test does) installs the rest.
-install(TARGETS hvsph_run RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} OPTIONAL)
+install(TARGETS hvsph_run RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # ---------------------------------------------------------------------------
 # Tests of hvsph-run (label `cli`), driven by check_hvsph_run_cli.cmake: bad scene files, every
@@ -49,12 +46,13 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
   set(hvsph_run_bad
     "negative-c0@materials[1].c0: must be > 0, got -5"
     "unknown-key@bodies[0].radus: unknown key (expected one of: name, shape, z, velocity"
-    "several@dimension: must be one of 1d, rz, 3d, got 2d|end_time: must be > 0, got 0|materials[1]: unknown library material 'unobtainium'|solver.courant: must be > 0, got -1|4 problems"
+    "several@dimension: must be one of 1d, 2d, rz, 3d, got 4d|end_time: must be > 0, got 0|materials[1]: unknown library material 'unobtainium'|solver.courant: must be > 0, got -1|4 problems"
     "unknown-material@materials[0]: unknown library material 'unobtainium' (known: al2024-t4, al6061-t6, steel, copper, ideal-gas, monatomic-gas)"
     "thin-plate@bodies[1]: Plate: thickness must be >= spacing 0.2, got 0.1"
     "mixed-eos@materials[1].eos: every material of a scene must have the equation of state of materials[0] (mie-gruneisen), got ideal-gas"
     "late-output@output.times[0]: must be a time in (0, end_time 7.2"
-    "uncompiled@interaction: the combination rz riemann-kc-nc mie-gruneisen is not compiled into hvsph-run, which has:|rz riemann-nc mie-gruneisen"
+    "uncompiled@interaction.scheme: the combination rz riemann-kc-nc mie-gruneisen is not compiled into hvsph-run; for rz mie-gruneisen hvsph-run has standard, riemann-nc, riemann2-nc, riemann-hybrid-nc: set interaction.scheme to one of them"
+    "uncompiled-acoustic@the combination rz riemann2 mie-gruneisen is not compiled|(or set interaction.contact_pressure to \"bounded\": riemann2-nc)"
     "scheme-variant-twice@interaction.contact_pressure: the scheme riemann-nc sets it (leave it out, or name the scheme riemann)"
     "scheme-unknown@interaction.scheme: must be one of standard, standard-no-heat-flux, riemann, riemann-kc, riemann2, riemann2-kc, riemann-nc, riemann-kc-nc, riemann2-nc, riemann-sum, riemann2-sum, riemann2s-sum, riemann-hf-sum, riemann2-hf-sum, riemann-hllc-sum, riemann-exact-sum, riemann-hybrid-nc, riemann-hybrid-cd, got riemann-acoustic"
     "viscosity-on-riemann@interaction.viscosity: only the standard scheme has it (scheme is riemann)"
@@ -94,6 +92,15 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
       -DSCENE=${hvsph_scenes}/sedov-3d.json -DDIR=${hvsph_run_out}/dry_run "-DARGS=--coarsen|2"
       "-DEXPECT=--coarsen 2: setup.extent grown from 0.6 to" -P ${hvsph_run_check})
   list(APPEND hvsph_run_tests hvsph_run_cli_dry_run)
+  # A solid with "scheme": "riemann" and no contact_pressure runs riemann-nc, the variant
+  # compiled for solids (the key's default for them).
+  add_test(NAME hvsph_run_cli_solid_riemann_default
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=dry
+      -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/test-scenes/solid-riemann-default.json
+      -DDIR=${hvsph_run_out}/solid_riemann_default "-DARGS=--coarsen|4"
+      "-DEXPECT=with Solver<hvsph::Axisymmetric, CubicBSpline, hvsph::RiemannNoCohesion, hvsph::MieGruneisen>"
+      -P ${hvsph_run_check})
+  list(APPEND hvsph_run_tests hvsph_run_cli_solid_riemann_default)
   # A directory given as the scene.
   add_test(NAME hvsph_run_cli_bad_directory
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=bad
@@ -224,6 +231,22 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
         "-DARGS=--coarsen|${coarsen}|--end-time|${end}" -P ${hvsph_run_check})
     list(APPEND hvsph_run_tests hvsph_run_cli_${scene})
   endforeach()
+  # The 1d plate impact of two slabs (examples/plate_impact.cpp's set-up) at half its
+  # resolution: the summary's plateau pressure within 1 % of the exact impact (issue 18's goal);
+  # and a 2d planar debris cloud, coarsened and short: the bodies built on the square lattice,
+  # the mass kept.
+  add_test(NAME hvsph_run_cli_plate-impact-1d
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=setup
+      -DKEY=plate_impact -DERROR_KEY=plateau_pressure_relative_error -DTOLERANCE=0.01
+      "-DSCHEME=1d riemann-hybrid-cd mie-gruneisen"
+      -DSCENE=${hvsph_scenes}/plate-impact-1d.json -DDIR=${hvsph_run_out}/plate-impact-1d
+      "-DARGS=--coarsen|2" -P ${hvsph_run_check})
+  add_test(NAME hvsph_run_cli_debris-2d
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=setup -DKEY=impact
+      "-DSCHEME=2d riemann-hybrid-nc mie-gruneisen"
+      -DSCENE=${hvsph_scenes}/debris-2d.json -DDIR=${hvsph_run_out}/debris-2d
+      "-DARGS=--coarsen|2|--end-time|1.5" -P ${hvsph_run_check})
+  list(APPEND hvsph_run_tests hvsph_run_cli_plate-impact-1d hvsph_run_cli_debris-2d)
   # A scene that asks for no heat flux runs Standard<MonaghanViscosity, NoHeatFlux>.
   add_test(NAME hvsph_run_cli_sedov-rz-no-heat-flux
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=setup -DKEY=sedov
@@ -239,7 +262,7 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
       "-DSCHEME=rz riemann-sum ideal-gas"
       -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/test-scenes/sedov-rz-riemann-sum.json
       -DDIR=${hvsph_run_out}/sedov-rz-riemann-sum "-DARGS=--coarsen|2"
-      -DRADIUS_TOLERANCE=0.03 -P ${hvsph_run_check})
+      -DERROR_KEY=shock_radius_relative_error -DTOLERANCE=0.03 -P ${hvsph_run_check})
   list(APPEND hvsph_run_tests hvsph_run_cli_sedov-rz-riemann-sum)
 
   # VTK (python3-vtk9) opens every output file of runs that wrote .vtu, .pvd, .csv and .json;

@@ -178,7 +178,7 @@ inline std::vector<std::string> apply_overrides(Scene& s, std::optional<double> 
   return notes;
 }
 
-//! Calls f(shape) with the library shape of a body (rz, 3d).
+//! Calls f(shape) with the library shape of a body (2d, rz, 3d).
 template <class F>
 void with_shape(const BodySpec& b, F&& f) {
   if (b.shape == "sphere") {
@@ -264,6 +264,44 @@ std::vector<E> make_materials(const Scene& s) {
   return out;
 }
 
+//! The particles of a 1d slab: n = round(length/Δ) equal cells (at least 1).
+inline std::size_t slab_cells(const BodySpec& b) {
+  return static_cast<std::size_t>(std::max(1.0, std::round(b.length / b.spacing)));
+}
+
+//! A 1d plate impact: two solid slabs in contact (the first's top at the second's base, to
+//! 1e-9 of the spacing), the first (the flyer) closing on the second (the target).
+struct SlabImpact {
+  std::size_t flyer, target;  //!< body indices
+};
+
+//! The plate impact of a 1d scene, if it is one (SlabImpact).
+inline std::optional<SlabImpact> slab_impact(const Scene& s) {
+  if (s.dimension != "1d" || s.setup || s.bodies.size() != 2 || s.material_model() == "ideal-gas") {
+    return std::nullopt;
+  }
+  const bool first_below = *s.bodies[0].z < *s.bodies[1].z;
+  const SlabImpact out{first_below ? 0u : 1u, first_below ? 1u : 0u};
+  const BodySpec &f = s.bodies[out.flyer], &t = s.bodies[out.target];
+  const bool touching = std::abs(*f.z + f.length - *t.z) <= 1e-9 * std::min(f.spacing, t.spacing);
+  if (!touching || !(f.velocity > t.velocity)) return std::nullopt;
+  return out;
+}
+
+//! A scene's material as the library's Hugoniot needs it (rho0, c0, s, Γ0, p_min).
+inline hvsph::Material hugoniot_material(const MaterialSpec& m) {
+  hvsph::Material out{};
+  out.name = m.name.c_str();
+  out.description = "";
+  out.source = "";
+  out.rho0 = m.rho0;
+  out.c0 = m.c0;
+  out.s = m.s;
+  out.gamma0 = m.gamma0;
+  out.p_min = m.p_min;
+  return out;
+}
+
 //! "bodies[k] 'name'", or "bodies[k]" for a body without a name.
 inline std::string body_label(const Scene& s, std::size_t k) {
   const std::string& name = s.bodies[k].name;
@@ -286,6 +324,8 @@ hvsph::Particles<D> build_particles(const Scene& s) {
       } else {
         p = noh_of(s).build<D>();
       }
+    } else if constexpr (std::is_same_v<D, hvsph::Plane>) {
+      throw std::logic_error("hvsph-run: a 2d scene with a set-up (parse() refuses it)");
     } else {
       p = u.type == "sedov" ? sedov_of(s).build<D>() : noh_of(s).build<D>();
     }
@@ -301,7 +341,7 @@ hvsph::Particles<D> build_particles(const Scene& s) {
     const auto material = static_cast<std::uint16_t>(b.material);
     if constexpr (std::is_same_v<D, hvsph::Line>) {
       // A slab [z, z + length] of n = round(length/Δ) equal cells, one particle at each centre.
-      const auto n = static_cast<std::size_t>(std::max(1.0, std::round(b.length / b.spacing)));
+      const std::size_t n = slab_cells(b);
       const double dx = b.length / static_cast<double>(n);
       for (std::size_t i = 0; i < n; ++i) {
         p.add(hvsph::Line::Vector(z + (static_cast<double>(i) + 0.5) * dx),

@@ -19,9 +19,10 @@
 #           -DEXPECT=<t1|t2|...>; DIR/last_good.vtu holds the last good state, summary.json
 #           says the run failed and where.
 # setup:    the scene (ARGS) runs with the compiled scheme -DSCHEME=<name>; the summary has
-#           -DKEY=<sedov|noh> with its exact and measured values (the measured shock radius
-#           within -DRADIUS_TOLERANCE=<fraction> of the exact one where given), the mass budget
-#           holds to 1e-12, every snapshot of the series exists and a 1d run wrote profile.png.
+#           -DKEY=<sedov|noh|plate_impact|impact> (sedov, noh: with a measured shock radius), its
+#           -DERROR_KEY=<relative error> within -DTOLERANCE=<fraction> where given, the mass
+#           budget holds to 1e-12, every snapshot of the series exists and a 1d run wrote
+#           profile.png.
 set(CHECK_NAME check_hvsph_run_cli)
 set(REQUIRED_VARS PROGRAM MODE SCENE DIR)
 include(${CMAKE_CURRENT_LIST_DIR}/../cli_check_common.cmake)
@@ -263,25 +264,31 @@ if(MODE STREQUAL "existing")
 endif()
 
 if(MODE STREQUAL "setup")
-  string(JSON radius GET "${summary}" ${KEY} shock_radius_exact)
   string(JSON error GET "${summary}" budgets mass relative_error)
   string(JSON scheme GET "${summary}" scheme)
-  message(STATUS "${KEY}: ${scheme}, exact shock radius ${radius}, mass error ${error}")
+  message(STATUS "${KEY}: ${scheme}, mass error ${error}")
   if(NOT scheme STREQUAL SCHEME)
     message(FATAL_ERROR "the scene ran ${scheme}, expected ${SCHEME}")
   endif()
   if(error GREATER 1e-12)
     message(FATAL_ERROR "mass changed by ${error}")
   endif()
-  string(JSON measured TYPE "${summary}" ${KEY} shock_radius)
-  if(NOT measured MATCHES "NUMBER|NULL")
-    message(FATAL_ERROR "the summary's ${KEY} has no measured shock_radius")
+  string(JSON results ERROR_VARIABLE missing GET "${summary}" ${KEY})
+  if(missing)
+    message(FATAL_ERROR "the summary has no ${KEY}\n${summary}")
   endif()
-  if(DEFINED RADIUS_TOLERANCE)
-    string(JSON off GET "${summary}" ${KEY} shock_radius_relative_error)
-    message(STATUS "${KEY}: measured shock radius off the exact one by ${off}")
-    if(off GREATER RADIUS_TOLERANCE OR off LESS -${RADIUS_TOLERANCE})
-      message(FATAL_ERROR "the measured shock radius is off by ${off}, more than ${RADIUS_TOLERANCE}")
+  message(STATUS "${KEY}: ${results}")
+  if(KEY MATCHES "^(sedov|noh)$")
+    string(JSON measured TYPE "${summary}" ${KEY} shock_radius)
+    if(NOT measured MATCHES "NUMBER|NULL")
+      message(FATAL_ERROR "the summary's ${KEY} has no measured shock_radius")
+    endif()
+  endif()
+  if(DEFINED ERROR_KEY)
+    string(JSON off GET "${summary}" ${KEY} ${ERROR_KEY})
+    message(STATUS "${KEY}.${ERROR_KEY}: ${off}")
+    if(NOT off MATCHES "^-?[0-9]" OR off GREATER TOLERANCE OR off LESS -${TOLERANCE})
+      message(FATAL_ERROR "${KEY}.${ERROR_KEY} is ${off}, beyond ${TOLERANCE}")
     endif()
   endif()
   string(JSON dimension ERROR_VARIABLE no_dimension GET "${summary}" dimension)

@@ -57,6 +57,8 @@ void check_bodies(const runner::Scene& s) {
     try {
       if (s.dimension == "rz") {
         runner::build_particles<hvsph::Axisymmetric>(s);
+      } else if (s.dimension == "2d") {
+        runner::build_particles<hvsph::Plane>(s);
       } else {
         runner::build_particles<hvsph::Space>(s);
       }

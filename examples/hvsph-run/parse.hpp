@@ -34,15 +34,6 @@ using Json = nlohmann::json;
 
 namespace detail {
 
-inline std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) {
-    if (!out.empty()) out += ", ";
-    out += n;
-  }
-  return out;
-}
-
 //! A JSON value as a message shows it (a string without its quotes).
 inline std::string shown(const Json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
@@ -364,7 +355,7 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
   if (const auto d = doc.find("description"); d != doc.end() && !d->is_string()) {
     r.fail("description", "must be a string, got " + d->dump());
   }
-  s.dimension = r.choice(doc, "", "dimension", true, "", {"1d", "rz", "3d"});
+  s.dimension = r.choice(doc, "", "dimension", true, "", {"1d", "2d", "rz", "3d"});
   s.kernel = r.choice(doc, "", "kernel", false, "cubic-bspline", {"cubic-bspline"});
   s.end_time = r.positive(doc, "", "end_time", true, 0.0);
   r.choice(doc, "", "boundaries", false, "free", {"free"});
@@ -419,9 +410,9 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
         r.fail("interaction.heat_flux", "must be true, false or {\"alpha\": A}, got " + h->dump());
       }
     }
-    if (!standard && implied == nullptr) {
-      in.contact_pressure = r.choice(*i, "interaction", "contact_pressure", false, "acoustic",
-                                     {"acoustic", "bounded"});
+    if (!standard && implied == nullptr && i->contains("contact_pressure")) {
+      in.contact_pressure =
+          r.choice(*i, "interaction", "contact_pressure", true, "", {"acoustic", "bounded"});
     }
   }
 
@@ -526,6 +517,15 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
       s.materials.push_back(spec);
     }
   }
+  // contact_pressure left out: "bounded" for solids where the scheme has that variant (the
+  // debris clouds' choice, and the one hvsph-run compiles for them), else the seed's "acoustic".
+  if (InteractionSpec& in = s.interaction; in.contact_pressure.empty()) {
+    const bool solid = !s.materials.empty() && s.materials.front().eos == "mie-gruneisen";
+    const bool has_bounded = std::ranges::any_of(hvsph::scheme_names(), [&](const auto& n) {
+      return std::string(n.name) == in.scheme + "-nc";
+    });
+    in.contact_pressure = in.scheme != "standard" && solid && has_bounded ? "bounded" : "acoustic";
+  }
   // A reference to a material by name, as an index.
   const auto material_ref = [&](const Json& o, const std::string& where) -> std::size_t {
     const auto v = o.find("material");
@@ -547,7 +547,7 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
     return k < s.materials.size() ? s.materials[k].eos : std::string();
   };
 
-  // Bodies: a generic description (rz, 3d: sphere, cylinder, plate; 1d: slab).
+  // Bodies: a generic description (2d, rz, 3d: sphere, cylinder, plate; 1d: slab).
   const auto bodies = doc.find("bodies");
   const bool has_setup = doc.contains("setup");
   if (bodies != doc.end() && has_setup) {
@@ -651,7 +651,7 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
     body_ref("projectile", impact.projectile);
     body_ref("target", impact.target);
     if (i->contains("gap")) impact.gap = r.non_negative(*i, "impact", "gap", true);
-    if (s.dimension == "1d") r.fail("impact", "impacts are rz or 3d scenes, not 1d");
+    if (s.dimension == "1d") r.fail("impact", "impacts are 2d, rz or 3d scenes, not 1d");
     if (impact.projectile == impact.target && s.bodies.size() > 1) {
       r.fail("impact.target", "must be another body than the projectile");
     }
@@ -742,9 +742,14 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
       std::vector<std::string> keys{"type", "material", "density", "energy", "spacing", "extent"};
       if (sedov) {
         keys.insert(keys.end(), {"blast_energy", "deposit_radius"});
-        if (s.dimension == "1d") r.fail("setup.type", "sedov is an rz or 3d set-up");
+        if (s.dimension == "1d" || s.dimension == "2d") {
+          r.fail("setup.type", "sedov is an rz or 3d set-up (dimension is " + s.dimension + ")");
+        }
       } else {
         keys.insert(keys.end(), {"speed", "axial_length", "held_end_layers"});
+        if (s.dimension == "2d") {
+          r.fail("setup.type", "noh is a 1d, rz or 3d set-up (dimension is 2d)");
+        }
       }
       r.only_keys(*u, at, keys);
       setup.material = material_ref(*u, at);

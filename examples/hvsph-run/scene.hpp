@@ -105,7 +105,9 @@ struct InteractionSpec {
   double alpha = 1.0, beta = 2.0;  //!< standard: Monaghan viscosity
   bool heat_flux = true;           //!< standard: artificial conductivity on or off
   double heat_flux_alpha = 1.0;    //!< standard: α_u
-  std::string contact_pressure = "acoustic";  //!< riemann*: acoustic (seed eq. 8) or bounded
+  //! riemann*: acoustic (seed eq. 8) or bounded; left out (empty until parse() sets it):
+  //! bounded for solids where the scheme has a -nc variant, else acoustic
+  std::string contact_pressure;
 };
 
 //! Where time 0 lies and what an impact summary measures: `projectile` strikes `target`.
@@ -161,6 +163,16 @@ struct Scene {
 };
 
 namespace detail {
+//! "a, b, c".
+inline std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) {
+    if (!out.empty()) out += ", ";
+    out += n;
+  }
+  return out;
+}
+
 //! n times end·k/n, k = 1 … n (the snapshot times of hvsph::simulate_debris_cloud).
 inline std::vector<double> evenly_spaced(double end, int n) {
   std::vector<double> out;

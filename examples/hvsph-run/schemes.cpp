@@ -1,31 +1,59 @@
 // The dispatch table of hvsph-run (schemes.hpp).
 #include "schemes.hpp"
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 namespace runner {
 
 const std::vector<Scheme>& schemes() {
 #define HVSPH_RUNNER_ENTRY(D, I, E, dimension, eos)    \
   Scheme{dimension, hvsph::interaction_name<I>(), eos, \
          "Solver<" #D ", CubicBSpline, " #I ", " #E ">", &run_scene<D, I, E>},
-  static const std::vector<Scheme> table{HVSPH_RUNNER_SCHEMES_1D(HVSPH_RUNNER_ENTRY)
-                                             HVSPH_RUNNER_SCHEMES_RZ(HVSPH_RUNNER_ENTRY)
-                                                 HVSPH_RUNNER_SCHEMES_3D(HVSPH_RUNNER_ENTRY)};
+  static const std::vector<Scheme> table{
+      HVSPH_RUNNER_SCHEMES_1D(HVSPH_RUNNER_ENTRY) HVSPH_RUNNER_SCHEMES_2D(HVSPH_RUNNER_ENTRY)
+          HVSPH_RUNNER_SCHEMES_RZ(HVSPH_RUNNER_ENTRY) HVSPH_RUNNER_SCHEMES_3D(HVSPH_RUNNER_ENTRY)};
 #undef HVSPH_RUNNER_ENTRY
   return table;
 }
 
 const Scheme& scheme_for(const Scene& s) {
   const std::string variant = s.scheme_name();
+  const std::string model = s.material_model();
+  std::vector<std::string> here, elsewhere;  // the schemes of this dimension and model; others'
   for (const Scheme& c : schemes()) {
-    if (s.dimension == c.dimension && variant == c.interaction && s.material_model() == c.eos) {
-      return c;
+    if (c.eos != model) continue;
+    if (s.dimension != c.dimension) {
+      if (std::ranges::find(elsewhere, c.dimension) == elsewhere.end()) {
+        elsewhere.emplace_back(c.dimension);
+      }
+      continue;
+    }
+    if (variant == c.interaction) return c;
+    here.emplace_back(c.interaction);
+  }
+  // Not compiled: the one key that would pick a compiled scheme, where there is one.
+  std::string fix;
+  if (here.empty()) {
+    fix = "hvsph-run has no " + model + " scheme in " + s.dimension + "; it has " + model +
+          (elsewhere.empty() ? " in no dimension" : " in " + detail::join(elsewhere));
+  } else {
+    fix = "for " + s.dimension + " " + model + " hvsph-run has " + detail::join(here) +
+          ": set interaction.scheme to one of them";
+    const auto compiled = [&](const std::string& name) {
+      return std::ranges::find(here, name) != here.end();
+    };
+    if (s.interaction.contact_pressure != "bounded" && compiled(variant + "-nc")) {
+      fix += " (or set interaction.contact_pressure to \"bounded\": " + variant + "-nc)";
+    } else if (variant.ends_with("-nc") && compiled(s.interaction.scheme)) {
+      fix += " (or set interaction.contact_pressure to \"acoustic\": " + s.interaction.scheme + ")";
     }
   }
-  std::string known;
-  for (const Scheme& c : schemes()) known += "\n  " + c.name();
   throw SceneError(std::vector<Issue>{
-      {"interaction", "the combination " + s.dimension + " " + variant + " " + s.material_model() +
-                          " is not compiled into hvsph-run, which has:" + known}});
+      {"interaction.scheme", "the combination " + s.dimension + " " + variant + " " + model +
+                                 " is not compiled into hvsph-run; " + fix +
+                                 " (hvsph-run --list-schemes lists every compiled one)"}});
 }
 
 }  // namespace runner

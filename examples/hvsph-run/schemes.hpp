@@ -33,7 +33,7 @@ int run_scene(const Scene& s, const RunOptions& o);
 
 //! One compiled specialisation.
 struct Scheme {
-  const char* dimension;    //!< 1d, rz, 3d
+  const char* dimension;    //!< 1d, 2d, rz, 3d
   const char* interaction;  //!< the library's name (named.hpp), Scene::scheme_name()
   const char* eos;          //!< mie-gruneisen, mie-gruneisen+strength, ideal-gas
   const char* type;         //!< the C++ types, for --list-schemes
@@ -43,10 +43,11 @@ struct Scheme {
 };
 
 //! Every compiled specialisation. The instantiations are explicit, in schemes_1d.cpp,
-//! schemes_rz.cpp and schemes_3d.cpp (HVSPH_RUNNER_SCHEMES_* below).
+//! schemes_2d.cpp, schemes_rz.cpp and schemes_3d.cpp (HVSPH_RUNNER_SCHEMES_* below).
 const std::vector<Scheme>& schemes();
 
-//! The entry for a scene; throws SceneError naming the combination and listing the compiled ones.
+//! The entry for a scene; throws SceneError naming the combination, the schemes compiled for its
+//! dimension and equation of state, and the key that picks one of them.
 const Scheme& scheme_for(const Scene& s);
 
 }  // namespace runner
@@ -59,7 +60,15 @@ const Scheme& scheme_for(const Scene& s);
   X(hvsph::Line, hvsph::StandardNoHeatFlux, hvsph::IdealGas, "1d", "ideal-gas") \
   X(hvsph::Line, hvsph::Riemann, hvsph::IdealGas, "1d", "ideal-gas")            \
   X(hvsph::Line, hvsph::Riemann2, hvsph::IdealGas, "1d", "ideal-gas")           \
-  X(hvsph::Line, hvsph::RiemannSum, hvsph::IdealGas, "1d", "ideal-gas")
+  X(hvsph::Line, hvsph::RiemannSum, hvsph::IdealGas, "1d", "ideal-gas")         \
+  X(hvsph::Line, hvsph::Standard<>, hvsph::MieGruneisen, "1d", "mie-gruneisen") \
+  X(hvsph::Line, hvsph::RiemannHybridCompression, hvsph::MieGruneisen, "1d", "mie-gruneisen")
+#define HVSPH_RUNNER_SCHEMES_2D(X)                                                            \
+  X(hvsph::Plane, hvsph::Standard<>, hvsph::IdealGas, "2d", "ideal-gas")                      \
+  X(hvsph::Plane, hvsph::RiemannSum, hvsph::IdealGas, "2d", "ideal-gas")                      \
+  X(hvsph::Plane, hvsph::Standard<>, hvsph::MieGruneisen, "2d", "mie-gruneisen")              \
+  X(hvsph::Plane, hvsph::RiemannHybridNoCohesion, hvsph::MieGruneisen, "2d", "mie-gruneisen") \
+  X(hvsph::Plane, hvsph::Standard<>, runner::ElasticPlastic, "2d", "mie-gruneisen+strength")
 #define HVSPH_RUNNER_SCHEMES_RZ(X)                                                              \
   X(hvsph::Axisymmetric, hvsph::Standard<>, hvsph::IdealGas, "rz", "ideal-gas")                 \
   X(hvsph::Axisymmetric, hvsph::StandardNoHeatFlux, hvsph::IdealGas, "rz", "ideal-gas")         \

@@ -1,11 +1,15 @@
 #pragma once
 // Geometry builders for impact scenes: the seed's projectiles (spheres and cylinders; a long
 // rod and a disk are both cylinders) and the plate they strike, filled with particles on a
-// regular lattice of spacing Δ (the seed uses Δ = 0.2 mm), in RZ (Axisymmetric) and in 3D
-// (Space). Units: mm, mg, µs (ρ in mg/mm³ = g/cm³, v in mm/µs = km/s, e in mm²/µs² = MJ/kg).
+// regular lattice of spacing Δ (the seed uses Δ = 0.2 mm), in RZ (Axisymmetric), in 2D planar
+// (Plane) and in 3D (Space). Units: mm, mg, µs (ρ in mg/mm³ = g/cm³, v in mm/µs = km/s, e in
+// mm²/µs² = MJ/kg).
 //
-// Conventions. Every shape is axisymmetric about the impact axis z, which is coordinate 0 in
-// both geometries: a position is (z, r) in RZ and (z, x, y) in 3D. A shape's own origin is the
+// Conventions. Every shape is symmetric about the impact axis z, which is coordinate 0 in every
+// geometry: a position is (z, r) in RZ, (z, y) in 2D and (z, x, y) in 3D. In 2D planar a shape
+// is its section through the axis, a prism of unit depth (plane strain): a sphere is a disk (an
+// infinite circular cylinder lying across the plane), a cylinder and a plate are rectangles, and
+// masses are per unit depth. A shape's own origin is the
 // point of its base (its face or pole of smallest z) on the axis, so `contains(z_rel, r)` takes
 // z_rel ∈ [0, axial_extent()] and a Body is placed by the z of its base. In `impact_scene` the
 // projectile moves in +z toward a plate whose struck face (its base) is at z = 0; the
@@ -58,6 +62,8 @@ struct Sphere {
   double radial_extent() const { return 0.5 * diameter; }
   //! π D³/6.
   double volume() const { return std::numbers::pi * diameter * diameter * diameter / 6.0; }
+  //! Area of the section through the axis (2D planar: the disk's), π D²/4.
+  double section_area() const { return 0.25 * std::numbers::pi * diameter * diameter; }
   //! Whether (z_rel, r), z_rel from the base pole, lies in the closed ball.
   bool contains(double z_rel, double r) const {
     const double radius = radial_extent(), dz = z_rel - radius;
@@ -84,6 +90,8 @@ struct Cylinder {
   double radial_extent() const { return 0.5 * diameter; }
   //! π D² L/4.
   double volume() const { return 0.25 * std::numbers::pi * diameter * diameter * length; }
+  //! Area of the section through the axis (2D planar: the rectangle's), D L.
+  double section_area() const { return diameter * length; }
   //! Whether (z_rel, r), z_rel from the base, lies in the closed cylinder.
   bool contains(double z_rel, double r) const {
     return z_rel >= 0.0 && z_rel <= length && r <= radial_extent();
@@ -110,6 +118,8 @@ struct Plate {
   double radial_extent() const { return radius; }
   //! π R² t.
   double volume() const { return std::numbers::pi * radius * radius * thickness; }
+  //! Area of the section through the axis (2D planar: the strip's), 2 R t.
+  double section_area() const { return 2.0 * radius * thickness; }
   //! Whether (z_rel, r), z_rel from the base, lies in the closed plate.
   bool contains(double z_rel, double r) const {
     return z_rel >= 0.0 && z_rel <= thickness && r <= radius;
@@ -122,12 +132,13 @@ struct Plate {
 };
 
 //! A shape a Body can have: axisymmetric about z, origin on the axis at its base (smallest z),
-//! with `contains(z_rel, r)`, `volume()`, `axial_extent()`, `radial_extent()`, `name()` and
-//! `validate(spacing)`.
+//! with `contains(z_rel, r)`, `volume()`, `section_area()`, `axial_extent()`, `radial_extent()`,
+//! `name()` and `validate(spacing)`.
 template <class S>
 concept BodyShape = requires(const S& s, double z_rel, double r) {
   { s.contains(z_rel, r) } -> std::same_as<bool>;
   { s.volume() } -> std::convertible_to<double>;
+  { s.section_area() } -> std::convertible_to<double>;
   { s.axial_extent() } -> std::convertible_to<double>;
   { s.radial_extent() } -> std::convertible_to<double>;
   { s.name() } -> std::convertible_to<std::string>;
@@ -161,6 +172,10 @@ struct ProjectileShape {
   double volume() const {
     return std::visit([](const auto& s) { return s.volume(); }, shape);
   }
+  //! Section area of the shape held.
+  double section_area() const {
+    return std::visit([](const auto& s) { return s.section_area(); }, shape);
+  }
   //! Whether (z_rel, r), z_rel from the base, lies in the shape held.
   bool contains(double z_rel, double r) const {
     return std::visit([z_rel, r](const auto& s) { return s.contains(z_rel, r); }, shape);
@@ -184,8 +199,10 @@ struct Body {
 
   //! z of the top (largest z; a projectile's front).
   double front() const { return z + shape.axial_extent(); }
-  //! Analytic mass ρ0 V of the body; the lattice mass approaches it as Δ → 0.
+  //! Analytic mass ρ0 V of the body; the lattice mass approaches it as Δ → 0 (RZ, 3D).
   double mass() const { return density * shape.volume(); }
+  //! Analytic mass per unit depth ρ0 A of the body in 2D planar (A its section_area).
+  double mass_per_depth() const { return density * shape.section_area(); }
 
   //! Throws naming the first bad value: the shape's sizes against the spacing, then z,
   //! density, velocity and energy ("Body (Sphere): density must be > 0, got 0").
@@ -199,10 +216,11 @@ struct Body {
   }
 };
 
-//! The geometries bodies can be built in: RZ (Axisymmetric) and 3D (Space), both with the
-//! impact axis z as coordinate 0.
+//! The geometries bodies can be built in: RZ (Axisymmetric), 2D planar (Plane) and 3D (Space),
+//! each with the impact axis z as coordinate 0.
 template <class D>
-concept BodyDimension = Dimension<D> &&(std::same_as<D, Axisymmetric> || std::same_as<D, Space>);
+concept BodyDimension = Dimension<D> &&
+    (std::same_as<D, Axisymmetric> || std::same_as<D, Plane> || std::same_as<D, Space>);
 
 namespace detail {
 
@@ -228,10 +246,12 @@ inline AxialLayers axial_layers(double extent, double spacing) {
 //! Calls visit(position, mass) for every lattice cell of `body` whose centre lies inside its
 //! shape. Axial layers: AxialLayers. RZ: rings at r_l = (l + ½)Δ of mass 2π r ρ Δ², the exact
 //! mass of the annular cell [r - Δ/2, r + Δ/2] × Δ since π((r + Δ/2)² - (r - Δ/2)²) = 2π r Δ
-//! (Axisymmetric::ring_mass). 3D: a simple cubic lattice (x, y) = ((i + ½)Δ, (j + ½)Δ), so no
-//! particle sits on the axis and the lattice is symmetric under x → -x and y → -y, each
-//! particle of mass ρ Δ³. Every body is thus a midpoint-rule quadrature of its volume: exact in
-//! RZ for a cylinder whose radius and length are multiples of Δ.
+//! (Axisymmetric::ring_mass). 2D planar: a square lattice y = (j + ½)Δ, symmetric under y → -y,
+//! each particle of mass ρ Δ² per unit depth. 3D: a simple cubic lattice (x, y) = ((i + ½)Δ,
+//! (j + ½)Δ), so no particle sits on the axis and the lattice is symmetric under x → -x and
+//! y → -y, each particle of mass ρ Δ³. Every body is thus a midpoint-rule quadrature of its
+//! volume (2D: its section): exact in RZ and 2D for a cylinder or plate whose radius and length
+//! are multiples of Δ.
 template <BodyDimension D, BodyShape S, class Visit>
 void for_each_cell(const Body<S>& body, double spacing, Visit&& visit) {
   const AxialLayers layers = axial_layers(body.shape.axial_extent(), spacing);
@@ -251,6 +271,12 @@ void for_each_cell(const Body<S>& body, double spacing, Visit&& visit) {
           visit(Axisymmetric::Vector(z, r),
                 Axisymmetric::ring_mass(body.density, r, spacing * spacing));
         }
+      }
+    } else if constexpr (std::same_as<D, Plane>) {
+      const double cell_mass = body.density * spacing * spacing;
+      for (long j = -across; j < across; ++j) {
+        const double y = centre(j);
+        if (body.shape.contains(z_rel, std::abs(y))) visit(Plane::Vector(z, y), cell_mass);
       }
     } else {
       const double cell_mass = body.density * spacing * spacing * spacing;
@@ -288,19 +314,23 @@ std::string body_text(const Body<S>& body) {
          to_text(body.z) + ", " + to_text(body.front()) + "]";
 }
 
-//! Distance of a position from the impact axis z (coordinate 0): |r| in RZ, √(x² + y²) in 3D.
+//! Distance of a position from the impact axis z (coordinate 0): |r| in RZ, |y| in 2D,
+//! √(x² + y²) in 3D.
 template <BodyDimension D>
 double axis_distance(const typename D::Vector& x) {
-  if constexpr (std::same_as<D, Axisymmetric>)
-    return std::abs(x[Axisymmetric::radial]);
+  if constexpr (D::dims == 2)
+    return std::abs(x[1]);
   else
     return std::sqrt(x[1] * x[1] + x[2] * x[2]);
 }
 
-//! "(z, r) = (0.1, 0.3)" in RZ, "(z, x, y) = (0.1, 0.3, -0.1)" in 3D.
+//! "(z, r) = (0.1, 0.3)" in RZ, "(z, y) = (0.1, -0.3)" in 2D, "(z, x, y) = (0.1, 0.3, -0.1)" in
+//! 3D.
 template <BodyDimension D>
 std::string position_text(const typename D::Vector& x) {
-  std::string out = std::same_as<D, Axisymmetric> ? "(z, r) = (" : "(z, x, y) = (";
+  std::string out = std::same_as<D, Axisymmetric> ? "(z, r) = ("
+                    : D::dims == 2                ? "(z, y) = ("
+                                                  : "(z, x, y) = (";
   for (int d = 0; d < D::dims; ++d) out += (d == 0 ? "" : ", ") + to_text(x[d]);
   return out + ")";
 }
@@ -309,10 +339,11 @@ std::string position_text(const typename D::Vector& x) {
 
 //! Appends the particles of `body` to `particles` on the lattice of spacing Δ described at
 //! detail::for_each_cell: one particle per cell whose centre is inside the shape, of the cell's
-//! mass (RZ: ring mass 2π r ρ0 Δ²; 3D: ρ0 Δ³), density ρ0, energy e, velocity (v_z, 0[, 0]) and
-//! the body's material. Throws as Body::validate, if no cell centre falls inside the shape (a
-//! body of about one spacing in 3D), and, before adding anything, if a particle already in
-//! `particles` (an earlier body) lies inside this body's shape: overlapping bodies
+//! mass (RZ: ring mass 2π r ρ0 Δ²; 2D: ρ0 Δ² per unit depth; 3D: ρ0 Δ³), density ρ0, energy e,
+//! velocity (v_z, 0[, 0]) and the body's material. Throws as Body::validate, if no cell centre
+//! falls inside the shape (a body of about one spacing in 3D), and, before adding anything, if a
+//! particle already in `particles` (an earlier body) lies inside this body's shape: overlapping
+//! bodies
 //! ("add_body (Sphere, material 0, z in [0.5, 1.5]): particles.x[3] (material 1) must lie
 //! outside the body (bodies must not overlap), got (z, r) = (0.55, 0.1)").
 template <BodyDimension D, BodyShape S>
@@ -340,12 +371,12 @@ void add_body(Particles<D>& particles, const Body<S>& body, double spacing) {
 
 //! Appends several bodies, in order, as add_body does, after checking all of them first: each
 //! as Body::validate, then every pair for overlap, so that nothing is added when any is bad.
-//! Every shape is a solid of revolution about z that contains the axis over the whole open
-//! interval (z, front()) from its base to its top, so two bodies share volume exactly when those
-//! intervals intersect; bodies that only touch (one's top at the other's base) do not overlap.
-//! "add_bodies: body 1 (Plate, material 1, z in [0, 0.8]) must be disjoint from body 0 (Sphere,
-//! material 0, z in [-0.5, 0.5]), got the overlap z in [0, 0.5]" (bodies counted from 0 in
-//! argument order). Then throws as add_body.
+//! Every shape is symmetric about z (a solid of revolution; in 2D its section) and contains the
+//! axis over the whole open interval (z, front()) from its base to its top, so two bodies share
+//! volume exactly when those intervals intersect; bodies that only touch (one's top at the other's
+//! base) do not overlap. "add_bodies: body 1 (Plate, material 1, z in [0, 0.8]) must be disjoint
+//! from body 0 (Sphere, material 0, z in [-0.5, 0.5]), got the overlap z in [0, 0.5]" (bodies
+//! counted from 0 in argument order). Then throws as add_body.
 template <BodyDimension D, BodyShape... S>
 void add_bodies(Particles<D>& particles, double spacing, const Body<S>&... bodies) {
   (bodies.validate(spacing), ...);
