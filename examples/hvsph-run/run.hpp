@@ -26,6 +26,7 @@
 #include <hvsph/io/output_file.hpp>
 #include <hvsph/io/vtk.hpp>
 #include <hvsph/kernel/cubic_bspline.hpp>
+#include <hvsph/scene/plate_impact.hpp>
 #include <hvsph/scene/shock_tube_run.hpp>
 #include <hvsph/solver.hpp>
 
@@ -118,6 +119,40 @@ inline Json shock_radius_json(double measured, double exact) {
   return {{"shock_radius", number_json(measured)},
           {"shock_radius_exact", exact},
           {"shock_radius_relative_error", number_json(measured / exact - 1.0)}};
+}
+
+//! A 1d plate impact's state between the two shocks at the end time (the plate_impact example's
+//! measurement, hvsph::detail::plateau_between_shocks) beside the exact impact of the two linear
+//! Hugoniots (hvsph::planar_impact, in the target's frame), and their relative errors.
+template <class SolverT>
+Json plate_impact_json(const Scene& s, const SlabImpact& impact, const SolverT& solver) {
+  const BodySpec &flyer = s.bodies[impact.flyer], &target = s.bodies[impact.target];
+  const hvsph::PlanarImpact exact = hvsph::planar_impact(
+      hugoniot_material(s.materials[flyer.material]),
+      hugoniot_material(s.materials[target.material]), flyer.velocity - target.velocity);
+  // The measurement tells the plates apart by material 0 (flyer) and 1 (target): the flyer's
+  // particles are the ids of its body (bodies are built in order).
+  hvsph::detail::LineProfile profile = hvsph::detail::line_profile(solver);
+  const std::size_t flyer_from = impact.flyer == 0 ? 0 : slab_cells(target);
+  const std::size_t flyer_to = flyer_from + slab_cells(flyer);
+  for (std::size_t k = 0; k < profile.index.size(); ++k) {
+    const std::size_t id = solver.particles().id[profile.index[k]];
+    profile.material[k] = id >= flyer_from && id < flyer_to ? 0 : 1;
+  }
+  const hvsph::detail::Plateau plateau = hvsph::detail::plateau_between_shocks(profile, {});
+  const double u_exact = exact.interface_velocity + target.velocity;
+  return {{"plateau_pressure", number_json(plateau.pressure)},
+          {"plateau_pressure_exact", exact.pressure},
+          {"plateau_pressure_relative_error", number_json(plateau.pressure / exact.pressure - 1)},
+          {"particle_velocity", number_json(plateau.velocity)},
+          {"particle_velocity_exact", u_exact},
+          {"particle_velocity_relative_error", number_json(plateau.velocity / u_exact - 1)},
+          {"plateau_samples", plateau.samples},
+          {"definitions",
+           "hvsph/scene/plate_impact.hpp, plateau_between_shocks: medians of p and v over the "
+           "particles between the two shock fronts at end_time, 4 smoothing lengths inside each "
+           "and 4 particles off the interface (a measurement while neither shock has reached a "
+           "free face); the exact state: hvsph/analysis/hugoniot.hpp, planar_impact"}};
 }
 
 //! Writes `doc` to `file` (indented), throwing std::runtime_error naming the file on failure.
@@ -263,7 +298,7 @@ class History {
   void write() const {
     std::ofstream out = hvsph::detail::open_output(file_, "hvsph-run");
     out << "t,step,dt,mass";
-    const char* names = D::dims == 1 ? "x" : (D::dims == 2 ? "zr" : "xyz");
+    const char* names = D::dims == 1 ? "x" : (D::has_axis ? "zr" : (D::dims == 2 ? "zy" : "xyz"));
     for (int d = 0; d < D::dims; ++d) out << ",momentum_" << names[d];
     out << ",kinetic,internal,total_energy\n";
     for (const std::string& row : rows_) out << row << '\n';
@@ -716,6 +751,11 @@ int run_scene(const Scene& s, const RunOptions& o) {
       hvsph::detail::close_output(out, file, "hvsph-run");
     }
     write_profile_picture(dir, s, *solver, picture_tube, picture_result);
+  }
+  if constexpr (std::is_same_v<D, hvsph::Line>) {
+    if (const std::optional<SlabImpact> plates = slab_impact(s)) {
+      summary["plate_impact"] = detail::plate_impact_json(s, *plates, *solver);
+    }
   }
   if (s.setup && s.setup->type == "sedov") {
     const hvsph::SedovBlast b = sedov_of(s);
