@@ -101,6 +101,23 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
       "-DEXPECT=with Solver<hvsph::Axisymmetric, CubicBSpline, hvsph::RiemannNoCohesion, hvsph::MieGruneisen>"
       -P ${hvsph_run_check})
   list(APPEND hvsph_run_tests hvsph_run_cli_solid_riemann_default)
+  # --coarsen 8 on 4-1289: the 0.8 mm plate keeps one spacing across (capped, and said so).
+  add_test(NAME hvsph_run_cli_coarsen_capped
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=dry
+      -DSCENE=${hvsph_scenes}/debris-4-1289.json -DDIR=${hvsph_run_out}/coarsen_capped
+      "-DARGS=--coarsen|8"
+      "-DEXPECT=--coarsen 8: bodies.1..spacing capped at 0.8, the body's smallest size, instead of 1.6"
+      -P ${hvsph_run_check})
+  list(APPEND hvsph_run_tests hvsph_run_cli_coarsen_capped)
+  # Every shipped scene takes --coarsen 4 (a dry run: built, three steps, nothing written).
+  file(GLOB hvsph_shipped_scenes CONFIGURE_DEPENDS ${hvsph_scenes}/*.json)
+  foreach(scene IN LISTS hvsph_shipped_scenes)
+    get_filename_component(stem ${scene} NAME_WE)
+    add_test(NAME hvsph_run_cli_coarsen_4_${stem}
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=dry -DSCENE=${scene}
+        -DDIR=${hvsph_run_out}/coarsen_4_${stem} "-DARGS=--coarsen|4" -P ${hvsph_run_check})
+    list(APPEND hvsph_run_tests hvsph_run_cli_coarsen_4_${stem})
+  endforeach()
   # A directory given as the scene.
   add_test(NAME hvsph_run_cli_bad_directory
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=bad
@@ -120,7 +137,6 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
       "coarsen_0@--coarsen|0@--coarsen: must be > 0, got 0"
       "end_time_negative@--end-time|-1@--end-time: must be > 0, got -1"
       "threads_0@--threads|0@--threads: must be >= 1, got 0"
-      "coarsen_8@--coarsen|8@bodies[1]: Plate: thickness must be >= spacing 1.6, got 0.8 (with --coarsen 8: every spacing is 8 times the scene's)"
       "restart_sidecar@--restart|${CMAKE_CURRENT_SOURCE_DIR}/bad-restart/checkpoint_0000.ckp@checkpoint_0000.ckp.json' (the runner state beside the checkpoint): parse error at line 2")
     string(REPLACE "@" ";" fields "${entry}")
     list(GET fields 0 name)

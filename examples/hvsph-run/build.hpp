@@ -75,6 +75,14 @@ inline double axial_extent(const BodySpec& b) {
   return b.length;
 }
 
+//! The smallest size of a body's shape (each must be at least its spacing).
+inline double smallest_size(const BodySpec& b) {
+  if (b.shape == "sphere") return b.diameter;
+  if (b.shape == "cylinder") return std::min(b.diameter, b.length);
+  if (b.shape == "plate") return b.radius > 0.0 ? std::min(b.thickness, b.radius) : b.thickness;
+  return b.length;
+}
+
 //! z of each body's base: the given one, or for an impact's projectile its front `gap` before
 //! the target's base.
 inline double base_of(const Scene& s, std::size_t k) {
@@ -132,7 +140,8 @@ inline hvsph::NohImplosion noh_of(const Scene& s) {
 //! --coarsen F: every spacing times F (and Sedov's deposit radius; a shock tube: its particle
 //! count over F, at least 20). --end-time T: the end time; times given as {"count": N} are
 //! spread over the new end time, listed times beyond T are dropped (T is always an output time).
-//! Returns a note for each other thing it changed (a Sedov or Noh set-up's extent, grown).
+//! Returns a note for each other thing it changed (a Sedov or Noh set-up's extent, grown; a body's
+//! spacing, capped at its smallest size).
 inline std::vector<std::string> apply_overrides(Scene& s, std::optional<double> coarsen,
                                                 std::optional<double> end_time) {
   std::vector<std::string> notes;
@@ -159,6 +168,21 @@ inline std::vector<std::string> apply_overrides(Scene& s, std::optional<double> 
     respread(s.checkpoint_times, s.checkpoint_count);
     if (s.output_times.empty() || s.output_times.back() != t) s.output_times.push_back(t);
     s.end_time = t;
+  }
+  // A body thinner than its coarsened spacing keeps one spacing across: the spacing is capped at
+  // the body's smallest size (without --coarsen such a body stays an error).
+  if (coarsen) {
+    for (std::size_t k = 0; k < s.bodies.size(); ++k) {
+      BodySpec& b = s.bodies[k];
+      const double least = smallest_size(b);
+      if (b.spacing > least && least > 0.0) {
+        notes.push_back("--coarsen " + hvsph::detail::to_text(*coarsen) + ": bodies[" +
+                        std::to_string(k) + "].spacing capped at " + hvsph::detail::to_text(least) +
+                        ", the body's smallest size, instead of " +
+                        hvsph::detail::to_text(b.spacing));
+        b.spacing = least;
+      }
+    }
   }
   // A coarser lattice needs room: a Sedov or Noh set-up's extent grows to what its checks ask
   // (Sedov: beyond the shock by more than 4 spacings; Noh: at least 4 spacings), one spacing
