@@ -305,7 +305,9 @@ int main(int argc, char** argv) {
       write_csv(output, overwrite, r);
       example::write_profile_picture(picture_of(output), example::shock_tube_panels(tube, r),
                                      case_name + ", " + interaction->name + ", " +
-                                         std::to_string(r.x.size()) + " particles in [A, B]",
+                                         std::to_string(r.x.size()) + " particles in [" +
+                                         example::number(tube.domain_lo) + ", " +
+                                         example::number(tube.domain_hi) + "]",
                                      tube.t_end);
     }
     std::ostringstream s;
