@@ -2,7 +2,8 @@
 # -DARGS=a|b|c into `args`, and defines run_program(...), which runs PROGRAM with args and its
 # own arguments into rc / out / err, with `shown` a readable account of the run for messages,
 # expect_refused([text...]), the check of a bad command line: exit 2 and OPTION (or the
-# texts given) named on stderr, and expect_fault(dir [text...]), the check of a run that blew up.
+# texts given) named on stderr, expect_fault(dir [text...]), the check of a run that blew up, and
+# expect_profile_png(file), the check of a profile picture's PNG header.
 foreach(var ${REQUIRED_VARS})
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "${CHECK_NAME}: -D${var}=... is required")
@@ -79,3 +80,15 @@ macro(expect_fault _fault_dir)
     message(FATAL_ERROR "${_fault_dir}/last_good.vtu is not a complete VTK file")
   endif()
 endmacro()
+
+# The profile pictures (examples/profile_picture.hpp) are 1200 x 900 PNGs: the signature, then
+# IHDR's length, type, width and height.
+function(expect_profile_png _png)
+  if(NOT EXISTS "${_png}")
+    message(FATAL_ERROR "no profile picture ${_png}")
+  endif()
+  file(READ "${_png}" _head HEX LIMIT 24)
+  if(NOT _head STREQUAL "89504e470d0a1a0a0000000d49484452000004b000000384")
+    message(FATAL_ERROR "${_png} does not start as a 1200 x 900 PNG: ${_head}")
+  endif()
+endfunction()
