@@ -98,6 +98,30 @@ if(HVSPH_BUILD_TESTS AND TARGET shock_tube)
 endif()
 
 # ---------------------------------------------------------------------------
+# The colliding_rings example (label `cli`, check_colliding_rings_cli.cmake): at twice its
+# default spacing (1096 particles), with the artificial stress the rings rebound whole by
+# t = 4e-4 s; without it they clump by 1.6e-4 s (the asserted negative result); bad options.
+# ---------------------------------------------------------------------------
+if(HVSPH_BUILD_TESTS AND TARGET colliding_rings)
+  set(hvsph_rings_check ${CMAKE_CURRENT_SOURCE_DIR}/check_colliding_rings_cli.cmake)
+  add_test(NAME colliding_rings_cli_cured
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:colliding_rings> -DMODE=cured
+      "-DARGS=--spacing|0.002" -P ${hvsph_rings_check})
+  add_test(NAME colliding_rings_cli_clumped
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:colliding_rings> -DMODE=clumped
+      "-DARGS=--spacing|0.002|--epsilon|0|--t-end|1.6e-4" -P ${hvsph_rings_check})
+  set(hvsph_rings_bad
+    "spacing_coarse:--spacing:--spacing|0.005"
+    "epsilon_negative:--epsilon:--epsilon|-0.3"
+    "t_end_0:--t-end:--t-end|0"
+    "eta_0:--eta:--eta|0")
+  hvsph_add_bad_input_tests(colliding_rings ${hvsph_rings_check} "" ${hvsph_rings_bad})
+  set_tests_properties(colliding_rings_cli_cured colliding_rings_cli_clumped
+    ${colliding_rings_bad_tests} PROPERTIES LABELS cli TIMEOUT 120
+    ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+endif()
+
+# ---------------------------------------------------------------------------
 # Command-line tests of the plate_impact example (label `cli`), driven by
 # check_plate_impact_cli.cmake. Arguments are separated by '|'.
 # ---------------------------------------------------------------------------
