@@ -100,7 +100,8 @@ endif()
 # ---------------------------------------------------------------------------
 # The colliding_rings example (label `cli`, check_colliding_rings_cli.cmake): at twice its
 # default spacing (1096 particles), with the artificial stress the rings rebound whole by
-# t = 4e-4 s; without it they clump by 1.6e-4 s (the asserted negative result); bad options.
+# t = 4e-4 s; without it they clump by 1.6e-4 s (the asserted negative result); bad options
+# (check_bad_cli.cmake).
 # ---------------------------------------------------------------------------
 if(HVSPH_BUILD_TESTS AND TARGET colliding_rings)
   set(hvsph_rings_check ${CMAKE_CURRENT_SOURCE_DIR}/check_colliding_rings_cli.cmake)
@@ -115,7 +116,8 @@ if(HVSPH_BUILD_TESTS AND TARGET colliding_rings)
     "epsilon_negative:--epsilon:--epsilon|-0.3"
     "t_end_0:--t-end:--t-end|0"
     "eta_0:--eta:--eta|0")
-  hvsph_add_bad_input_tests(colliding_rings ${hvsph_rings_check} "" ${hvsph_rings_bad})
+  hvsph_add_bad_input_tests(colliding_rings ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_cli.cmake ""
+    ${hvsph_rings_bad})
   set_tests_properties(colliding_rings_cli_cured colliding_rings_cli_clumped
     ${colliding_rings_bad_tests} PROPERTIES LABELS cli TIMEOUT 120
     ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")

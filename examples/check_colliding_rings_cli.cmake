@@ -1,6 +1,6 @@
 # Checks the colliding_rings example (run by CTest, label `cli`):
 #
-#   cmake -DPROGRAM=<colliding_rings> -DMODE=<cured|clumped|bad> [-DARGS=a|b|c] [-DOPTION=--name]
+#   cmake -DPROGRAM=<colliding_rings> -DMODE=<cured|clumped> [-DARGS=a|b|c]
 #         -P check_colliding_rings_cli.cmake
 #
 # ARGS separates the program's arguments with '|'. MODE
@@ -10,22 +10,13 @@
 #            energy is kept to 1e-4;
 #   clumped  without it, the asserted negative result: the tensile instability clumps them (more
 #            than 3 % of the particles within half a spacing of another, the closest pair within
-#            0.2 spacings) and breaks them into more than 2 fragments;
-#   bad      the run exits 2, stderr names OPTION, and stdout is empty (nothing was run).
+#            0.2 spacings) and breaks them into more than 2 fragments.
+# Its bad options are check_bad_cli.cmake's.
 cmake_minimum_required(VERSION 3.25)
 
 set(CHECK_NAME colliding_rings)
 set(REQUIRED_VARS PROGRAM MODE)
 include(${CMAKE_CURRENT_LIST_DIR}/cli_check_common.cmake)
-
-if(MODE STREQUAL "bad")
-  run_program()
-  expect_refused()
-  if(NOT out STREQUAL "")
-    message(FATAL_ERROR "a refused run printed on stdout:\n${shown}")
-  endif()
-  return()
-endif()
 
 run_program(--json)
 if(NOT rc EQUAL 0)

@@ -94,8 +94,8 @@ struct RingsResult {
   double wall_seconds = 0.0;
 };
 
-//! The closest neighbour of every particle, in spacings (brute force over a cell list of the
-//! fragments' link length would do; the rings have a few thousand particles).
+//! The distance from each particle to its nearest neighbour, in spacings, by brute force (the
+//! rings have a few thousand particles).
 std::vector<double> nearest_gaps(const hvsph::Particles<hvsph::Plane>& p, double spacing) {
   std::vector<double> nearest(p.size(), std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < p.size(); ++i) {
