@@ -1,9 +1,11 @@
 // The profile picture of a 1D run (profile.png; shock_tube and hvsph-run draw it): density,
 // velocity, pressure and specific internal energy against x, the particles as dots and, for a
 // shock tube, the exact solution (Toro 2009, §4.5 sampling, hvsph/analysis/exact_riemann.hpp)
-// as a line through 2001 equally spaced points of the analysed region [A, B].
+// as a line through 2001 equally spaced points of the analysed region [A, B]; for planar Noh,
+// its exact solution.
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <filesystem>
 #include <numeric>
@@ -14,6 +16,7 @@
 #include <hvsph/dimension/cartesian.hpp>
 #include <hvsph/io/profile_png.hpp>
 #include <hvsph/particles.hpp>
+#include <hvsph/scene/noh.hpp>
 #include <hvsph/scene/shock_tube.hpp>
 #include <hvsph/scene/shock_tube_run.hpp>
 
@@ -69,6 +72,29 @@ inline std::vector<hvsph::ProfilePanel> particle_panels(const hvsph::Particles<h
     e.push_back(p.e[i]);
   }
   return profile_panels(x, rho, u, pr, e);
+}
+
+//! Adds to `panels` (ρ, u, p, e) the exact planar Noh implosion of `noh` at its end time t
+//! (Noh 1987, J Comput Phys 72, 78, with d = 1; docs/physics.md §4): behind the shock, |x| < r_s
+//! = (γ - 1) v0 t/2, the gas at rest with ρ0 (γ + 1)/(γ - 1) and e0 + v0²/2; ahead of it the cold
+//! streams, ρ0, e0 and u = ∓v0 toward x = 0, out to the streams' ends |x| = extent - v0 t; p =
+//! (γ - 1) ρ e throughout.
+inline void add_exact_noh(std::vector<hvsph::ProfilePanel>& panels,
+                          const hvsph::NohImplosion& noh) {
+  const double t = noh.end_time, rs = noh.shock_radius(), reach = noh.extent - noh.speed * t;
+  constexpr int points = 2001;
+  for (int k = 0; k < points; ++k) {
+    const double x = -reach + 2.0 * reach * k / (points - 1);
+    const bool shocked = std::abs(x) < rs;
+    const double rho = shocked ? noh.post_shock_density(1) : noh.density;
+    const double u = shocked ? 0.0 : (x < 0.0 ? noh.speed : -noh.speed);
+    const double e = shocked ? noh.post_shock_energy() : noh.energy;
+    const double values[] = {rho, u, (noh.gamma - 1.0) * rho * e, e};
+    for (std::size_t n = 0; n < panels.size(); ++n) {
+      panels[n].x_exact.push_back(x);
+      panels[n].exact.push_back(values[n]);
+    }
+  }
 }
 
 //! Writes profile.png-style `panels` to `file`, 1200 × 900 pixels, `title` and the time `t`

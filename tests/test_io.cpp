@@ -641,6 +641,11 @@ TEST_CASE("axes take nice tick steps: 1, 2 or 5 times a power of ten") {
   CHECK(hvsph::nice_ticks(0.0, 10.0, 6) == std::vector<double>{0, 2, 4, 6, 8, 10});
   CHECK(hvsph::nice_ticks(-0.37, 1.2, 5) == std::vector<double>{0.0, 0.5, 1.0});
   CHECK(hvsph::nice_ticks(-52.3, 20.9, 8) == std::vector<double>{-40, -20, 0, 20});
+  // ±0.4 at a step of 0.5 would leave the single tick 0: the finer 0.2 instead
+  CHECK(hvsph::nice_ticks(-0.4, 0.4, 4) == std::vector<double>{-0.4, -0.2, 0.0, 0.2, 0.4});
+  CHECK(hvsph::finer_nice_step(5.0) == 2.0);
+  CHECK(hvsph::finer_nice_step(2.0) == 1.0);
+  CHECK(hvsph::finer_nice_step(1.0) == 0.5);
   const std::vector<double> small = hvsph::nice_ticks(1e-3, 9e-3, 5);
   REQUIRE(small.size() == 4);
   CHECK(small[3] == doctest::Approx(8e-3).epsilon(1e-12));

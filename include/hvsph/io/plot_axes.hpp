@@ -27,20 +27,33 @@ inline double nice_step(double span, int max_ticks) {
   return 10.0 * decade;
 }
 
+//! The next finer nice step below `step` (1, 2, 5 × 10^k): 5 → 2, 2 → 1, 1 → 0.5.
+inline double finer_nice_step(double step) {
+  const double decade = std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+  const double mantissa = step / decade;
+  return mantissa > 3.0 ? 2.0 * decade : mantissa > 1.5 ? decade : 0.5 * decade;
+}
+
 //! The ticks of an axis from `lo` to `hi` (lo < hi, both finite): the multiples of
 //! nice_step(hi - lo, max_ticks) in [lo, hi], each computed as k times the step (no sum that
-//! drifts), -0 written as 0. Throws std::invalid_argument naming lo, hi or max_ticks.
+//! drifts), -0 written as 0; where that step leaves fewer than two ticks in the range (±0.4 at a
+//! step of 0.5), the next finer nice step, even at one tick more than max_ticks. Throws
+//! std::invalid_argument naming lo, hi or max_ticks.
 inline std::vector<double> nice_ticks(double lo, double hi, int max_ticks) {
   detail::require(std::isfinite(lo), "nice_ticks", "lo", "finite", lo);
   detail::require(std::isfinite(hi) && hi > lo, "nice_ticks", "hi", "finite and > lo", hi);
-  const double step = nice_step(hi - lo, max_ticks);
-  const double slack = 1e-9 * step;
+  double step = nice_step(hi - lo, max_ticks);
   std::vector<double> ticks;
-  const auto first = static_cast<long long>(std::ceil((lo - slack) / step));
-  const auto last = static_cast<long long>(std::floor((hi + slack) / step));
-  for (long long k = first; k <= last; ++k) {
-    const double t = static_cast<double>(k) * step;
-    ticks.push_back(t == 0.0 ? 0.0 : t);
+  for (int attempt = 0; attempt < 4 && ticks.size() < 2; ++attempt) {
+    if (attempt > 0) step = finer_nice_step(step);
+    const double slack = 1e-9 * step;
+    ticks.clear();
+    const auto first = static_cast<long long>(std::ceil((lo - slack) / step));
+    const auto last = static_cast<long long>(std::floor((hi + slack) / step));
+    for (long long k = first; k <= last; ++k) {
+      const double t = static_cast<double>(k) * step;
+      ticks.push_back(t == 0.0 ? 0.0 : t);
+    }
   }
   return ticks;
 }
@@ -99,14 +112,18 @@ inline int ticks_that_fit(int pixels, int label_pixels) {
   return std::clamp(pixels / std::max(1, label_pixels), 2, 10);
 }
 
+//! The step between `ticks` (nice_ticks'), or `span` where there is one tick.
+inline double step_of(const std::vector<double>& ticks, double span) {
+  return ticks.size() > 1 ? ticks[1] - ticks[0] : span;
+}
+
 //! Width of the widest tick label of the y axis of `frame` at text `scale`.
 inline int widest_y_label(const PlotFrame& frame, int scale) {
   const int max_ticks = ticks_that_fit(frame.bottom - frame.top + 1, 20 * scale);
-  const double step = nice_step(frame.y_hi - frame.y_lo, max_ticks);
+  const std::vector<double> ticks = nice_ticks(frame.y_lo, frame.y_hi, max_ticks);
+  const double step = step_of(ticks, frame.y_hi - frame.y_lo);
   int widest = 0;
-  for (const double t : nice_ticks(frame.y_lo, frame.y_hi, max_ticks)) {
-    widest = std::max(widest, text_width(tick_label(t, step), scale));
-  }
+  for (const double t : ticks) widest = std::max(widest, text_width(tick_label(t, step), scale));
   return widest;
 }
 
@@ -118,8 +135,9 @@ inline void draw_axes(Canvas& canvas, const PlotFrame& frame, const std::string&
   canvas.stroke_rect(frame.left - 1, frame.top - 1, frame.right + 1, frame.bottom + 1, ink);
   const int tick = tick_length(scale);
   const int x_ticks = ticks_that_fit(frame.right - frame.left + 1, 48 * scale);
-  const double x_step = nice_step(frame.x_hi - frame.x_lo, x_ticks);
-  for (const double t : nice_ticks(frame.x_lo, frame.x_hi, x_ticks)) {
+  const std::vector<double> x_values = nice_ticks(frame.x_lo, frame.x_hi, x_ticks);
+  const double x_step = step_of(x_values, frame.x_hi - frame.x_lo);
+  for (const double t : x_values) {
     const int i = Canvas::pixel(frame.column(t), canvas.width);
     canvas.fill_rect(i, frame.bottom + 2, i + scale - 1, frame.bottom + 1 + tick, ink);
     const std::string label = tick_label(t, x_step);
@@ -127,8 +145,9 @@ inline void draw_axes(Canvas& canvas, const PlotFrame& frame, const std::string&
                 ink);
   }
   const int y_ticks = ticks_that_fit(frame.bottom - frame.top + 1, 20 * scale);
-  const double y_step = nice_step(frame.y_hi - frame.y_lo, y_ticks);
-  for (const double t : nice_ticks(frame.y_lo, frame.y_hi, y_ticks)) {
+  const std::vector<double> y_values = nice_ticks(frame.y_lo, frame.y_hi, y_ticks);
+  const double y_step = step_of(y_values, frame.y_hi - frame.y_lo);
+  for (const double t : y_values) {
     const int j = Canvas::pixel(frame.row(t), canvas.height);
     canvas.fill_rect(frame.left - 1 - tick, j, frame.left - 2, j + scale - 1, ink);
     const std::string label = tick_label(t, y_step);
