@@ -196,8 +196,6 @@ hvsph::SideViewStyle cloud_picture_style(const hvsph::DebrisCloud& scene, int wi
   style.margin_fraction = 0.02;
   style.x_name = "z";
   style.y_name = D::has_axis ? "r" : "x";
-  style.length_unit = "mm";
-  style.time_unit = "us";
   style.material_names = {"projectile " + scene.projectile_material,
                           "plate " + scene.plate_material};
   const double z_hi = 1.05 * (scene.plate_thickness + scene.velocity * scene.t_end) + 1.0;

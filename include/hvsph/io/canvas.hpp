@@ -19,6 +19,9 @@ struct Rgb {
   friend bool operator==(const Rgb&, const Rgb&) = default;
 };
 
+//! The background of every picture.
+inline constexpr Rgb paper{255, 255, 255};
+
 namespace detail {
 
 //! A white RGB image that discs, lines, rectangles and text are painted on; what falls outside
@@ -36,10 +39,15 @@ struct Canvas {
   //! Whether pixel (column i, row j from the top) lies in the image.
   bool inside(int i, int j) const { return i >= 0 && j >= 0 && i < width && j < height; }
 
+  //! The index in `rgb` of pixel (column i, row j from the top), which must lie in the image.
+  std::size_t index(int i, int j) const {
+    return 3 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
+                static_cast<std::size_t>(i));
+  }
+
   //! Sets pixel (column i, row j from the top), which must lie in the image.
   void set(int i, int j, Rgb c) {
-    const std::size_t k = 3 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
-                               static_cast<std::size_t>(i));
+    const std::size_t k = index(i, j);
     rgb[k] = c.r;
     rgb[k + 1] = c.g;
     rgb[k + 2] = c.b;
@@ -52,8 +60,7 @@ struct Canvas {
 
   //! The colour of pixel (i, j), which must lie in the image.
   Rgb at(int i, int j) const {
-    const std::size_t k = 3 * (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
-                               static_cast<std::size_t>(i));
+    const std::size_t k = index(i, j);
     return {rgb[k], rgb[k + 1], rgb[k + 2]};
   }
 
@@ -81,6 +88,16 @@ struct Canvas {
     for (int j = std::max(j0, 0); j <= std::min(j1, height - 1); ++j) {
       for (int i = std::max(i0, 0); i <= std::min(i1, width - 1); ++i) set(i, j, c);
     }
+  }
+
+  //! Paints the pixels of columns [i0, i1] and rows [j0, j1] that lie outside the box of
+  //! columns [left, right] and rows [top, bottom] in `paper`: what was drawn beyond a plot's box
+  //! is cleared for its axes and labels.
+  void clear_around(int left, int top, int right, int bottom, int i0, int j0, int i1, int j1) {
+    fill_rect(i0, j0, i1, top - 1, paper);
+    fill_rect(i0, bottom + 1, i1, j1, paper);
+    fill_rect(i0, j0, left - 1, j1, paper);
+    fill_rect(right + 1, j0, i1, j1, paper);
   }
 
   //! The one-pixel outline of the rectangle of columns [i0, i1] and rows [j0, j1].
@@ -115,35 +132,35 @@ struct Canvas {
   //! Draws UTF-8 `text` in the built-in font (hvsph/io/bitmap_font.hpp) at integer `scale`, its
   //! top left corner (the top of the capitals) at pixel (left, top), left to right.
   void text(int left, int top, std::string_view text, int scale, Rgb c) {
-    for (const char32_t code : decode_utf8(text)) {
-      const Glyph g = glyph(code);
-      for (int j = 0; j < glyph_height; ++j) {
-        for (int i = 0; i < glyph_width; ++i) {
-          if (g.on(i, j)) {
-            fill_rect(left + i * scale, top + j * scale, left + (i + 1) * scale - 1,
-                      top + (j + 1) * scale - 1, c);
-          }
-        }
-      }
-      left += glyph_advance * scale;
-    }
+    for_each_font_pixel(text, [&](int k, int i, int j) {
+      const int x = left + (k * glyph_advance + i) * scale, y = top + j * scale;
+      fill_rect(x, y, x + scale - 1, y + scale - 1, c);
+    });
   }
 
   //! Draws `text` as text() does, turned a quarter turn counter-clockwise so that it reads from
   //! the bottom up (the capitals' tops to the left): its box is columns [left, left + 8 scale)
   //! and rows (bottom - text_width(text, scale), bottom].
   void text_up(int left, int bottom, std::string_view text, int scale, Rgb c) {
+    for_each_font_pixel(text, [&](int k, int i, int j) {
+      const int x = left + j * scale, y = bottom - (k * glyph_advance + i + 1) * scale + 1;
+      fill_rect(x, y, x + scale - 1, y + scale - 1, c);
+    });
+  }
+
+ private:
+  //! Calls pixel(k, i, j) for every set font pixel of `text`: character k, column i, row j.
+  template <class Pixel>
+  static void for_each_font_pixel(std::string_view text, Pixel&& pixel) {
+    int k = 0;
     for (const char32_t code : decode_utf8(text)) {
       const Glyph g = glyph(code);
       for (int j = 0; j < glyph_height; ++j) {
         for (int i = 0; i < glyph_width; ++i) {
-          if (g.on(i, j)) {
-            fill_rect(left + j * scale, bottom - (i + 1) * scale + 1, left + (j + 1) * scale - 1,
-                      bottom - i * scale, c);
-          }
+          if (g.on(i, j)) pixel(k, i, j);
         }
       }
-      bottom -= glyph_advance * scale;
+      ++k;
     }
   }
 };

@@ -104,6 +104,11 @@ inline int text_scale_for(int width, int height) {
 //! and left of it beyond the widest y tick label (the y axis' name, turned).
 inline int axes_bottom_band(int scale) { return 27 * scale; }
 inline int axes_left_band(int scale) { return 20 * scale; }
+//! Pixels above the box: with a heading (title, time label or legend), and without one.
+inline int header_band(int scale) { return 16 * scale; }
+inline int bare_top_band(int scale) { return 6 * scale; }
+//! Pixels right of the box (room for the last x tick label).
+inline int axes_right_band(int scale) { return 12 * scale; }
 //! The length of a tick, outside the box.
 inline int tick_length(int scale) { return 3 * scale; }
 

@@ -273,11 +273,12 @@ inline PlotFrame side_view_frame(const SideViewStyle& style, std::array<double, 
   f.right = style.width - 1;
   f.bottom = style.height - 1;
   if (style.axes) {
-    f.top = detail::side_view_has_header(style) ? 16 * scale : 6 * scale;
+    f.top = detail::side_view_has_header(style) ? detail::header_band(scale)
+                                                : detail::bare_top_band(scale);
     f.bottom = style.height - 1 - detail::axes_bottom_band(scale);
-    f.right = style.width - 1 - 12 * scale;
+    f.right = style.width - 1 - detail::axes_right_band(scale);
   } else if (detail::side_view_has_header(style)) {
-    f.top = 16 * scale;
+    f.top = detail::header_band(scale);
   }
   const auto [x_min, x_max, y_min, y_max] = bounds;
   const double x_centre = 0.5 * (x_min + x_max);
@@ -394,11 +395,7 @@ requires(D::dims >= 2) void write_side_view_png(const std::filesystem::path& fil
     }
   }
   // What lies outside the plot area is cleared for the axes, the time label and the legend.
-  const Rgb white{255, 255, 255};
-  canvas.fill_rect(0, 0, style.width - 1, f.top - 1, white);
-  canvas.fill_rect(0, f.bottom + 1, style.width - 1, style.height - 1, white);
-  canvas.fill_rect(0, 0, f.left - 1, style.height - 1, white);
-  canvas.fill_rect(f.right + 1, 0, style.width - 1, style.height - 1, white);
+  canvas.clear_around(f.left, f.top, f.right, f.bottom, 0, 0, style.width - 1, style.height - 1);
   const int text_scale = detail::side_view_text_scale(style);
   if (style.axes) {
     const std::string x_name = !style.x_name.empty() ? style.x_name : D::has_axis ? "z" : "x";

@@ -108,7 +108,7 @@ inline void write_profile_png(const std::filesystem::path& file,
   const int scale =
       style.text_scale > 0 ? style.text_scale : detail::text_scale_for(style.width, style.height);
   detail::Canvas canvas(style.width, style.height);
-  const int header = 16 * scale;
+  const int header = detail::header_band(scale);
   const int columns = panels.size() == 1 ? 1 : 2;
   const int rows = static_cast<int>((panels.size() + 1) / static_cast<std::size_t>(columns));
   const int cell_w = style.width / columns;
@@ -122,9 +122,9 @@ inline void write_profile_png(const std::filesystem::path& file,
     f.y_lo = y_range[k].lo;
     f.y_hi = y_range[k].hi;
     const int cell_left = c * cell_w, cell_top = header + r * cell_h;
-    f.top = cell_top + 6 * scale;
+    f.top = cell_top + detail::bare_top_band(scale);
     f.bottom = std::max(f.top, cell_top + cell_h - 1 - detail::axes_bottom_band(scale));
-    f.right = std::max(cell_left + 1, cell_left + cell_w - 1 - 12 * scale);
+    f.right = std::max(cell_left + 1, cell_left + cell_w - 1 - detail::axes_right_band(scale));
     f.left = std::min(f.right,
                       cell_left + detail::axes_left_band(scale) + detail::widest_y_label(f, scale));
     // the dots, then the line over them, clipped to the frame
@@ -143,16 +143,12 @@ inline void write_profile_png(const std::filesystem::path& file,
                   static_cast<int>(std::floor(f.column(p.x_exact[b]))),
                   static_cast<int>(std::floor(f.row(p.exact[b]))), profile_line_colour, scale);
     }
-    const Rgb white{255, 255, 255};
-    canvas.fill_rect(cell_left, cell_top, cell_left + cell_w - 1, f.top - 1, white);
-    canvas.fill_rect(cell_left, f.bottom + 1, cell_left + cell_w - 1, cell_top + cell_h - 1, white);
-    canvas.fill_rect(cell_left, cell_top, f.left - 1, cell_top + cell_h - 1, white);
-    canvas.fill_rect(f.right + 1, cell_top, cell_left + cell_w - 1, cell_top + cell_h - 1, white);
+    canvas.clear_around(f.left, f.top, f.right, f.bottom, cell_left, cell_top,
+                        cell_left + cell_w - 1, cell_top + cell_h - 1);
     detail::draw_axes(canvas, f, detail::axis_name(style.x_name, style.length_unit), p.name,
                       cell_left + 3 * scale, scale);
   }
-  const Rgb white{255, 255, 255};
-  canvas.fill_rect(0, 0, style.width - 1, header - 1, white);
+  canvas.fill_rect(0, 0, style.width - 1, header - 1, paper);
   std::string heading = style.title;
   if (style.time) {
     heading += (heading.empty() ? "" : ", ") + detail::time_label(*style.time, style.time_unit);
@@ -160,7 +156,8 @@ inline void write_profile_png(const std::filesystem::path& file,
   canvas.text(3 * scale, 5 * scale, heading, scale, detail::ink);
   std::vector<detail::LegendEntry> legend{{style.dots_name, profile_dots_colour, false}};
   if (any_line) legend.push_back({style.line_name, profile_line_colour, true});
-  detail::draw_legend(canvas, style.width - 1 - 12 * scale, 5 * scale, legend, scale);
+  detail::draw_legend(canvas, style.width - 1 - detail::axes_right_band(scale), 5 * scale, legend,
+                      scale);
   write_png(file, style.width, style.height, canvas.rgb);
 }
 
