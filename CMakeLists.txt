@@ -84,6 +84,9 @@ install(FILES
 # ---------------------------------------------------------------------------
 # Project-internal targets (never built when hvsph is a subproject by default)
 # ---------------------------------------------------------------------------
+if(HVSPH_BUILD_TESTS OR HVSPH_BUILD_EXAMPLES)
+  add_subdirectory(examples/scheme-runs)
+endif()
 if(HVSPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

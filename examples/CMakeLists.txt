@@ -3,7 +3,7 @@ find_package(CLI11 REQUIRED)
 # hvsph_add_example(<name>): builds examples/<name>.cpp into <build>/examples/<name>.
 function(hvsph_add_example name)
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-  target_link_libraries(${name} PRIVATE hvsph::hvsph CLI11::CLI11)
+  target_link_libraries(${name} PRIVATE hvsph::hvsph CLI11::CLI11 hvsph_scheme_runs)
   hvsph_target_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
 endfunction()

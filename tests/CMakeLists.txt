@@ -42,7 +42,8 @@ foreach(source IN LISTS HVSPH_TEST_SOURCES)
     continue()
   endif()
   add_executable(${name} "${source}")
-  target_link_libraries(${name} PRIVATE hvsph::hvsph doctest::doctest hvsph_doctest_main)
+  target_link_libraries(${name} PRIVATE hvsph::hvsph doctest::doctest hvsph_doctest_main
+                                        hvsph_scheme_runs)
   hvsph_target_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})
   # Passive OpenMP waits: under `ctest -j2` on two cores, spinning barriers of concurrent test

@@ -487,6 +487,26 @@ using PlateImpactInteractions =
     InteractionList<Standard<>, Riemann, RiemannKinematic, Riemann2, RiemannSum,
                     RiemannHybridNoCohesion, RiemannHybridCompression>;
 
+// Compiled once for the project's own programs and tests, as the shock tubes' runs
+// (scene/shock_tube_run.hpp, HVSPH_COMPILED_SCHEME_RUNS).
+#ifdef HVSPH_COMPILED_SCHEME_RUNS
+extern template PlateImpactResult simulate_plate_impact(const PlateImpact&, Standard<>,
+                                                        SolverSettings, PlateImpactMeasurement);
+extern template PlateImpactResult simulate_plate_impact(const PlateImpact&, Riemann, SolverSettings,
+                                                        PlateImpactMeasurement);
+extern template PlateImpactResult simulate_plate_impact(const PlateImpact&, RiemannKinematic,
+                                                        SolverSettings, PlateImpactMeasurement);
+extern template PlateImpactResult simulate_plate_impact(const PlateImpact&, Riemann2,
+                                                        SolverSettings, PlateImpactMeasurement);
+extern template PlateImpactResult simulate_plate_impact(const PlateImpact&, RiemannSum,
+                                                        SolverSettings, PlateImpactMeasurement);
+extern template PlateImpactResult simulate_plate_impact(const PlateImpact&, RiemannHybridNoCohesion,
+                                                        SolverSettings, PlateImpactMeasurement);
+extern template PlateImpactResult simulate_plate_impact(const PlateImpact&,
+                                                        RiemannHybridCompression, SolverSettings,
+                                                        PlateImpactMeasurement);
+#endif
+
 //! A compiled interaction of the plate-impact runs under its run-time name (named.hpp: a name
 //! picks a type once).
 struct PlateImpactScheme {

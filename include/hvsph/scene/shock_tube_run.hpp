@@ -121,6 +121,32 @@ using ShockTubeInteractions =
                     Riemann2Sum, Riemann2SwitchedSum, RiemannConductingSum, Riemann2ConductingSum,
                     RiemannHllcSum, RiemannExactSum>;
 
+// The project's own programs and tests link these runs compiled once (the CMake target
+// hvsph_scheme_runs, examples/scheme-runs/, defines HVSPH_COMPILED_SCHEME_RUNS): twelve solvers
+// that five of its translation units would otherwise each compile. Elsewhere a translation unit
+// instantiates what it uses, as with any template.
+#ifdef HVSPH_COMPILED_SCHEME_RUNS
+extern template ShockTubeResult simulate_shock_tube(const ShockTube&, Standard<>, SolverSettings);
+extern template ShockTubeResult simulate_shock_tube(const ShockTube&, Riemann, SolverSettings);
+extern template ShockTubeResult simulate_shock_tube(const ShockTube&, RiemannKinematic,
+                                                    SolverSettings);
+extern template ShockTubeResult simulate_shock_tube(const ShockTube&, Riemann2, SolverSettings);
+extern template ShockTubeResult simulate_shock_tube(const ShockTube&, Riemann2Kinematic,
+                                                    SolverSettings);
+extern template ShockTubeResult simulate_shock_tube(const ShockTube&, RiemannSum, SolverSettings);
+extern template ShockTubeResult simulate_shock_tube(const ShockTube&, Riemann2Sum, SolverSettings);
+extern template ShockTubeResult simulate_shock_tube(const ShockTube&, Riemann2SwitchedSum,
+                                                    SolverSettings);
+extern template ShockTubeResult simulate_shock_tube(const ShockTube&, RiemannConductingSum,
+                                                    SolverSettings);
+extern template ShockTubeResult simulate_shock_tube(const ShockTube&, Riemann2ConductingSum,
+                                                    SolverSettings);
+extern template ShockTubeResult simulate_shock_tube(const ShockTube&, RiemannHllcSum,
+                                                    SolverSettings);
+extern template ShockTubeResult simulate_shock_tube(const ShockTube&, RiemannExactSum,
+                                                    SolverSettings);
+#endif
+
 //! A compiled interaction of the shock-tube runs under its run-time name (named.hpp): a name
 //! picks a type once; no switch in the hot loops.
 struct ShockTubeScheme {
