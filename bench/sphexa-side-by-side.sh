@@ -18,7 +18,9 @@
 #   both Release, CPU only (no CUDA, no HIP, no HDF5: ASCII output), no tests, no analytical
 #   solutions;
 #   - hvsph: this repository's release preset (CMAKE_BUILD_TYPE=Release: -O3 -DNDEBUG) in
-#     WORK/hvsph-build, target sedov_side_by_side (bench/sedov_side_by_side.cpp).
+#     WORK/hvsph-build, target sedov_side_by_side (bench/sedov_side_by_side.cpp), from the
+#     working tree (the report says when include/, bench/ or the CMake files differ from HEAD)
+#     or from the commit HVSPH_COMMIT.
 # Then it runs them interleaved, REPEATS times (hvsph's runs, sphexa-portable, sphexa-native),
 # each on one OpenMP thread (OMP_NUM_THREADS=1), on the same set-up: 50³ particles on the
 # cell-centred lattice of [-0.5, 0.5]³, ρ0 = E = 1, γ = 5/3, e = 1e-8 + E exp(-|x|²/0.1²)/Σ
@@ -38,8 +40,9 @@
 # Knobs (environment): END_TIME (0.07), REPEATS (3), HVSPH_RUNS (space-separated
 # interaction:integrator pairs, default "standard:ssp_rk2 standard:leapfrog riemann-sum:ssp_rk2";
 # standard and riemann-sum are compiled), SPHEXA_PROP (std), JOBS (2, build jobs), CXX (c++),
-# PEER_COMMIT (the peer's commit to print when PEER is not a git checkout), REPORT_ONLY=1 (build
-# as needed, run nothing, print the report of WORK/results.tsv again).
+# PEER_COMMIT (the peer's commit to print when PEER is not a git checkout), HVSPH_COMMIT (build
+# hvsph from that commit's files instead of the working tree), REPORT_ONLY=1 (build as needed,
+# run nothing, print the report of WORK/results.tsv again).
 #
 # Needs cmake ≥ 3.25, a C++20 compiler with OpenMP, the MPI development files (Debian:
 # libopenmpi-dev) for SPH-EXA, and what hvsph's release preset needs (.ci/install-deps).
@@ -135,10 +138,28 @@ build_sphexa() {  # variant source
 build_sphexa sphexa-portable "$portable_src"
 build_sphexa sphexa-native "$peer_src"
 
-hvsph_build=$work/hvsph-build
+# hvsph's source: this working tree, or with HVSPH_COMMIT the files of that commit (extracted
+# with git archive, so that edits in progress beside the run do not enter the build).
+if [[ -n "${HVSPH_COMMIT:-}" ]]; then
+  hvsph_sha=$(git -C "$repo" rev-parse --short "$HVSPH_COMMIT^{commit}")
+  hvsph_src=$work/hvsph-src-$hvsph_sha
+  hvsph_build=$work/hvsph-build-$hvsph_sha
+  if [[ ! -f "$hvsph_src/CMakePresets.json" ]]; then
+    mkdir -p "$hvsph_src"
+    git -C "$repo" archive "$hvsph_sha" | tar -x -C "$hvsph_src"
+  fi
+  hvsph_desc="$hvsph_sha (git archive)"
+else
+  hvsph_src=$repo
+  hvsph_build=$work/hvsph-build
+  hvsph_desc="$(git -C "$repo" rev-parse --short HEAD) (working tree)"
+  if [[ -n "$(git -C "$repo" status --porcelain --untracked-files=no -- include bench CMakeLists.txt cmake)" ]]; then
+    hvsph_desc="$(git -C "$repo" rev-parse --short HEAD) (working tree, modified)"
+  fi
+fi
 start=$(date +%s)
-log "building hvsph (release preset) in $hvsph_build"
-(cd "$repo" && cmake --preset release -B "$hvsph_build" -DCMAKE_CXX_COMPILER="$CXX") \
+log "building hvsph $hvsph_desc (release preset) in $hvsph_build"
+(cd "$hvsph_src" && cmake --preset release -B "$hvsph_build" -DCMAKE_CXX_COMPILER="$CXX") \
   >"$work/configure-hvsph.log" 2>&1 || { tail -30 "$work/configure-hvsph.log" >&2; exit 1; }
 cmake --build "$hvsph_build" -j "$JOBS" --target sedov_side_by_side >"$work/build-hvsph.log" 2>&1 ||
   { tail -30 "$work/build-hvsph.log" >&2; exit 1; }
@@ -226,7 +247,7 @@ fi
 load_end=$(uptime)
 
 # --- report ------------------------------------------------------------------------------
-python3 - "$results" "$peer_commit" "$(git -C "$repo" rev-parse --short HEAD)" \
+python3 - "$results" "$peer_commit" "$hvsph_desc" \
   "$portable_flags" "$native_flags" "$hvsph_flags" "$END_TIME" "$("$CXX" --version | head -1)" \
   "$load_start" "$load_end" <<'EOF'
 import csv, statistics, sys
