@@ -234,8 +234,9 @@ run_sphexa() {  # round variant
       awk -v n="$n" -v s="$steps" -v w="$seconds" 'BEGIN { printf "%.6g", n * s / w }')"
 }
 
-load_start=$(uptime)
+load_start="(not run: REPORT_ONLY=1)"
 if [[ "${REPORT_ONLY:-0}" != 1 ]]; then
+  load_start=$(uptime)
   printf 'round\tcode\tbuild\tscheme\tload\tparticles\tsteps\tseconds\tparticle_steps_per_s_core\tneighbours\ttime\texact_radius\tpeak_radius\tpeak_radius_error\thalfway_radius\thalfway_radius_error\tpeak_density_ratio\tkinetic_share\n' >"$results"
   log "results in $results"
   for round in $(seq 1 "$REPEATS"); do
@@ -244,7 +245,8 @@ if [[ "${REPORT_ONLY:-0}" != 1 ]]; then
     run_sphexa "$round" sphexa-native
   done
 fi
-load_end=$(uptime)
+load_end=$load_start
+[[ "${REPORT_ONLY:-0}" == 1 ]] || load_end=$(uptime)
 
 # --- report ------------------------------------------------------------------------------
 python3 - "$results" "$peer_commit" "$hvsph_desc" \
@@ -263,7 +265,7 @@ print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 pct = lambda x: f"{100 * float(x):+.1f} %"
 for r in rows:
     print(f"| {r['round']} | {r['code']} | {r['build']} | {r['scheme']} | {r['load']} | {r['steps']} | "
-          f"{float(r['seconds']):.1f} | {float(r['particle_steps_per_s_core']):.3g} | {r['neighbours']} | "
+          f"{float(r['seconds']):.1f} | {float(r['particle_steps_per_s_core']):.3g} | {float(r['neighbours']):.1f} | "
           f"{float(r['time']):.5f} | {float(r['peak_radius']):.4f} ({pct(r['peak_radius_error'])}) | "
           f"{float(r['halfway_radius']):.4f} ({pct(r['halfway_radius_error'])}) | "
           f"{float(r['peak_density_ratio']):.3f} | {float(r['kinetic_share']):.3f} |")
