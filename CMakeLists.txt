@@ -84,7 +84,7 @@ install(FILES
 # ---------------------------------------------------------------------------
 # Project-internal targets (never built when hvsph is a subproject by default)
 # ---------------------------------------------------------------------------
-if(HVSPH_BUILD_TESTS OR HVSPH_BUILD_EXAMPLES)
+if(HVSPH_BUILD_TESTS OR HVSPH_BUILD_EXAMPLES OR HVSPH_BUILD_BENCHMARKS)
   add_subdirectory(examples/scheme-runs)
 endif()
 if(HVSPH_BUILD_TESTS)

@@ -68,10 +68,7 @@ class Solver {
          SolverSettings settings = {}, EffectList effects = {}, UserBoundaries boundaries = {})
       : Solver(ParticleStore(std::move(particles)), std::move(materials), interaction, settings,
                std::move(effects), std::move(boundaries), 0) {
-    detail::load_aware_team().poll();
-    evaluator_.build_neighbours(particles_);
-    reorder();
-    initial_budget_ = budget();
+    start_run();
   }
 
   //! Resumes a run from a saved state (a checkpoint, io/checkpoint.hpp): `particles` in the
@@ -208,40 +205,14 @@ class Solver {
   //! moved or been re-sorted since (so not straight after construction or a step, which move or
   //! re-sort them after their last build); for benchmarks of the pair pass
   //! (bench/bench_pair_loops.cpp, which calls evaluate_rates() first).
-  const Rates<D>& evaluate_rates_on_last_neighbours() {
-    evaluator_.evaluate(particles_, materials_, false);
-    integrator_.adopt_evaluation(particles_);
-    return evaluator_.rates();
-  }
+  const Rates<D>& evaluate_rates_on_last_neighbours();
 
   //! One step of at most dt_max (the integrator's stages); returns what bounded it. Throws
   //! SimulationFault when the time step is not positive and finite or collapses below
   //! min_dt_fraction of the first (nothing changed), or when a stage leaves a non-finite x, v,
   //! ρ or e or a ρ ≤ 0 (then particles() is that faulty state, time() and steps() count the
   //! step, and last_good_particles() is the state before it).
-  TimeStepInfo step(double dt_max = std::numeric_limits<double>::infinity()) {
-    detail::load_aware_team().poll();  // the threads the machine's other work leaves (threads.hpp)
-    state_fault_ = false;
-    if (steps_ > 0 && steps_ % static_cast<std::size_t>(settings_.reorder_every) == 0) reorder();
-    Stepping c{*this};
-    integrator_.begin_step(c);
-    TimeStepInfo info = stable_step();
-    if (!(first_dt_ > 0.0)) first_dt_ = info.dt;
-    if (dt_max <= info.dt) {
-      info.dt = dt_max;
-      info.limit = TimeStepLimit::end_time;
-      info.effect = nullptr;
-    }
-    step_ = {info, time_};
-    start_.x = particles_.x;
-    start_.v = particles_.v;
-    start_.rho = particles_.rho;
-    start_.e = particles_.e;
-    if constexpr (evolves_fields) start_.fields = particles_.fields;
-    integrator_.advance(c, info.dt);
-    count_step();
-    return info;
-  }
+  TimeStepInfo step(double dt_max = std::numeric_limits<double>::infinity());
 
   //! Steps until exactly t_end (the last step is shortened to land on it); calls
   //! on_step(solver, info) after each step when given.
@@ -333,10 +304,11 @@ class Solver {
   }
 
   void restore(SolverState<D> state);
-  void evaluate() {
-    pending_order_.clear();
-    evaluator_.evaluate(particles_, materials_);
-  }
+  // The members below that run the evaluator are defined out of the class (detail/
+  // solver_steps.hpp), not inline: a build that compiles a Solver once (an explicit
+  // instantiation, HVSPH_COMPILED_SCHEME_RUNS) does not compile them again where it is used.
+  void start_run();  //!< the new run's neighbour build and cell order (first constructor)
+  void evaluate();
   //! What a solid's material does to particle i after a stage (docs/physics.md §8): the failure
   //! model's criterion, which fails it for good (no deviator after), else the strength model's
   //! plastic correction of its deviatoric stress and the plastic strain it adds (eq. S3). A
@@ -458,3 +430,7 @@ class Solver {
 }  // namespace hvsph
 
 #include "hvsph/detail/solver_steps.hpp"
+
+#ifdef HVSPH_COMPILED_SCHEME_RUNS  // the project's own build: its shared Solvers compiled once
+#include "hvsph/detail/compiled_solvers.hpp"
+#endif

@@ -1,11 +1,60 @@
 #pragma once
-// Solver's members that restore a run, choose the time step and report faults (solver.hpp
-// includes this file at its end).
+// Solver's members that start a run, evaluate the rates, take a step, restore a run, choose the
+// time step and report faults (solver.hpp includes this file at its end).
 #include <memory>
 #include <sstream>
 #include <string>
 
 namespace hvsph {
+
+template <Dimension D, Kernel<D> K, class I, EquationOfState E, class... Options>
+requires PairInteraction<I, D>
+void Solver<D, K, I, E, Options...>::start_run() {
+  detail::load_aware_team().poll();
+  evaluator_.build_neighbours(particles_);
+  reorder();
+  initial_budget_ = budget();
+}
+
+template <Dimension D, Kernel<D> K, class I, EquationOfState E, class... Options>
+requires PairInteraction<I, D>
+void Solver<D, K, I, E, Options...>::evaluate() {
+  pending_order_.clear();
+  evaluator_.evaluate(particles_, materials_);
+}
+
+template <Dimension D, Kernel<D> K, class I, EquationOfState E, class... Options>
+requires PairInteraction<I, D>
+const Rates<D>& Solver<D, K, I, E, Options...>::evaluate_rates_on_last_neighbours() {
+  evaluator_.evaluate(particles_, materials_, false);
+  integrator_.adopt_evaluation(particles_);
+  return evaluator_.rates();
+}
+
+template <Dimension D, Kernel<D> K, class I, EquationOfState E, class... Options>
+requires PairInteraction<I, D> TimeStepInfo Solver<D, K, I, E, Options...>::step(double dt_max) {
+  detail::load_aware_team().poll();  // the threads the machine's other work leaves (threads.hpp)
+  state_fault_ = false;
+  if (steps_ > 0 && steps_ % static_cast<std::size_t>(settings_.reorder_every) == 0) reorder();
+  Stepping c{*this};
+  integrator_.begin_step(c);
+  TimeStepInfo info = stable_step();
+  if (!(first_dt_ > 0.0)) first_dt_ = info.dt;
+  if (dt_max <= info.dt) {
+    info.dt = dt_max;
+    info.limit = TimeStepLimit::end_time;
+    info.effect = nullptr;
+  }
+  step_ = {info, time_};
+  start_.x = particles_.x;
+  start_.v = particles_.v;
+  start_.rho = particles_.rho;
+  start_.e = particles_.e;
+  if constexpr (evolves_fields) start_.fields = particles_.fields;
+  integrator_.advance(c, info.dt);
+  count_step();
+  return info;
+}
 
 template <Dimension D, Kernel<D> K, class I, EquationOfState E, class... Options>
 requires PairInteraction<I, D>
