@@ -14,9 +14,9 @@ endforeach()
 if(TARGET bench_pair_loops)
   target_sources(bench_pair_loops PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/heap_counter.cpp)
 endif()
-# The hvsph half of bench/sphexa-side-by-side.sh (issue 21, item 5): not part of `all`, so the
-# presets and CI do not build it; the script builds it with --target sedov_side_by_side.
-add_executable(sedov_side_by_side EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/sedov_side_by_side.cpp)
-target_link_libraries(sedov_side_by_side PRIVATE hvsph::hvsph)
+# The hvsph half of bench/sphexa-side-by-side.sh (issue 21, item 5), built with the benchmarks
+# so that CI compiles it (its two solvers are among hvsph_scheme_runs'); no test runs it.
+add_executable(sedov_side_by_side ${CMAKE_CURRENT_SOURCE_DIR}/sedov_side_by_side.cpp)
+target_link_libraries(sedov_side_by_side PRIVATE hvsph::hvsph hvsph_scheme_runs)
 hvsph_target_warnings(sedov_side_by_side)
 set_target_properties(sedov_side_by_side PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
