@@ -304,9 +304,10 @@ class Solver {
   }
 
   void restore(SolverState<D> state);
-  // The members below that run the evaluator are defined out of the class (detail/
-  // solver_steps.hpp), not inline: a build that compiles a Solver once (an explicit
-  // instantiation, HVSPH_COMPILED_SCHEME_RUNS) does not compile them again where it is used.
+  // start_run and evaluate, like step and evaluate_rates_on_last_neighbours above, run the
+  // evaluator and are defined out of the class (detail/solver_steps.hpp), not inline: a build
+  // that compiles a Solver once (an explicit instantiation, HVSPH_COMPILED_SCHEME_RUNS) does not
+  // compile them again where it is used.
   void start_run();  //!< the new run's neighbour build and cell order (first constructor)
   void evaluate();
   //! What a solid's material does to particle i after a stage (docs/physics.md §8): the failure
