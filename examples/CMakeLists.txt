@@ -1,9 +1,18 @@
 find_package(CLI11 REQUIRED)
 
+# The programs the README's quick start builds on their own (`--target`): they compile their
+# own solvers instead of linking hvsph_scheme_runs, which would make a newcomer's first build
+# compile all 45 of its solvers for the few each program uses (debris_cloud took 115 s instead
+# of 53, hvsph-run 145 s instead of 95, quiet on 2 cores).
+set(HVSPH_SELF_CONTAINED_EXAMPLES debris_cloud hvsph_run)
+
 # hvsph_add_example(<name>): builds examples/<name>.cpp into <build>/examples/<name>.
 function(hvsph_add_example name)
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-  target_link_libraries(${name} PRIVATE hvsph::hvsph CLI11::CLI11 hvsph_scheme_runs)
+  target_link_libraries(${name} PRIVATE hvsph::hvsph CLI11::CLI11)
+  if(NOT name IN_LIST HVSPH_SELF_CONTAINED_EXAMPLES)
+    target_link_libraries(${name} PRIVATE hvsph_scheme_runs)
+  endif()
   hvsph_target_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
 endfunction()
