@@ -1,5 +1,6 @@
-# hvsph_scheme_runs: compiled once for the examples, tests, benchmarks and hvsph-run, which link
-# it and see explicit instantiation declarations instead (HVSPH_COMPILED_SCHEME_RUNS): the
+# hvsph_scheme_runs: compiled once for the tests, benchmarks and examples (but the two that the
+# README builds on their own: examples/CMakeLists.txt), which link it and see explicit
+# instantiation declarations instead (HVSPH_COMPILED_SCHEME_RUNS): the
 # shock tubes' and plate impacts' runs of every named interaction (hvsph::simulate_shock_tube,
 # hvsph::simulate_plate_impact over ShockTubeInteractions and PlateImpactInteractions), and the
 # Solver specialisations that two or more of those translation units use, one part a
