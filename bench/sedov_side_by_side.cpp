@@ -46,18 +46,6 @@ using hvsph::Space;
 //! bracket its cost: standard SPH and the Riemann scheme with summation density).
 using SideBySideInteractions = hvsph::InteractionList<hvsph::Standard<>, hvsph::RiemannSum>;
 
-//! SPH-EXA's Sedov set-up (its sedovConstants(): r1 = 0.5, width 0.1, u0 = 1e-8, ρ0 = E = 1).
-hvsph::SedovBlast sphexa_sedov(double end_time) {
-  hvsph::SedovBlast sedov;
-  sedov.spacing = 0.02;  // 50 particles across [-0.5, 0.5]
-  sedov.extent = 0.5;
-  sedov.end_time = end_time;
-  sedov.ambient_energy = 1e-8;
-  sedov.gaussian_width = 0.1;
-  sedov.deposit_radius = 0.5;  // the Gaussian over the whole cube (e^-25 at its edge)
-  return sedov;
-}
-
 //! The measurement's key=value pairs (see the file comment).
 std::string measured(const hvsph::SedovBlast& sedov, const hvsph::Particles<Space>& p) {
   const hvsph::SedovMeasurement m = hvsph::measure_sedov(sedov, p, 4.0);
@@ -88,7 +76,8 @@ std::string option(const std::vector<std::string>& args, const std::string& name
 }
 
 int run(const std::vector<std::string>& args) {
-  const hvsph::SedovBlast sedov = sphexa_sedov(option(args, "--end-time", 0.07));
+  const hvsph::SedovBlast sedov =
+      hvsph::SedovBlast::sphexa_lattice(option(args, "--end-time", 0.07));
   const std::string integrator = option(args, "--integrator", std::string("ssp_rk2"));
   const std::string interaction = option(args, "--interaction", std::string("standard"));
   hvsph::SolverSettings settings;
@@ -131,7 +120,8 @@ int measure(const std::vector<std::string>& args) {
     p.add(Space::Vector{x, y, z}, Space::Vector{vx, vy, vz}, m, rho, u);
   }
   if (p.size() == 0) throw std::invalid_argument("measure: no particle in '" + args[1] + "'");
-  std::cout << "particles=" << p.size() << " " << measured(sphexa_sedov(time), p) << "\n";
+  std::cout << "particles=" << p.size() << " "
+            << measured(hvsph::SedovBlast::sphexa_lattice(time), p) << "\n";
   return 0;
 }
 

@@ -564,13 +564,7 @@ TEST_CASE("noh sedov 3D: riemann-sum's shock radius within 3 % at Δ = 0.034 (me
 //   build/release/tests/test_stability_noh_sedov --no-skip -tc="*SPH-EXA*" -s
 TEST_CASE("noh sedov 3D on SPH-EXA's lattice (measurement)" * doctest::skip()) {
   one_thread();
-  hvsph::SedovBlast sedov;
-  sedov.spacing = 0.02;
-  sedov.extent = 0.5;
-  sedov.end_time = 0.07;
-  sedov.ambient_energy = 1e-8;
-  sedov.gaussian_width = 0.1;
-  sedov.deposit_radius = 0.5;
+  const hvsph::SedovBlast sedov = hvsph::SedovBlast::sphexa_lattice();
   const auto run = [&](const char* name, auto interaction) {
     const Outcome o = run_sedov<Space, decltype(interaction)>(sedov, 1.42, 4);
     REQUIRE_MESSAGE(!o.faulted, o.fault);

@@ -51,6 +51,21 @@ struct SedovBlast {
   //! [-0.5, 0.5]³); the ambient energy is added, as with the kernel deposit.
   double gaussian_width = 0.0;
 
+  //! SPH-EXA's own Sedov test (its `--init sedov -n 50`, sedovConstants(): 50³ particles on
+  //! [-0.5, 0.5]³, ρ0 = E = 1, γ = 5/3, e = 1e-8 + a Gaussian of width 0.1 over the whole cube,
+  //! e^-25 at its edge), to t = end_time; for the comparisons with that code (docs/validation.md,
+  //! docs/performance.md).
+  static SedovBlast sphexa_lattice(double end_time = 0.07) {
+    SedovBlast sedov;
+    sedov.spacing = 0.02;
+    sedov.extent = 0.5;
+    sedov.end_time = end_time;
+    sedov.ambient_energy = 1e-8;
+    sedov.gaussian_width = 0.1;
+    sedov.deposit_radius = 0.5;
+    return sedov;
+  }
+
   //! Throws std::invalid_argument naming the first bad parameter.
   void validate() const {
     const char* where = "SedovBlast";
