@@ -13,7 +13,10 @@
 #      every id once, the mass change and the momentum change of each run;
 #   2. speed: 3D 4-1289 at 0.4 mm, 40 steps after first contact, interleaved REPEATS times (3):
 #      one process, 1 and 2 ranks in the fastest and in the reproducible mode; the median of each,
-#      and the per-rank particles, halo and pairs the scaling model rests on.
+#      and the per-rank particles, halo and pairs the scaling model rests on;
+#   3. the ranks each rank exchanges its halo with (oversubscribed, so not timed): the 3D Sedov
+#      lattice (a cube, the scaling model's geometry) on 4 to 64 ranks, 1 step, and 3D 4-1289 at
+#      0.4 mm on 4 to 32, 5 steps after first contact.
 # The load average is printed first; run it on a quiet machine.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -82,4 +85,27 @@ for (mode, ranks), v in runs.items():
           f"{base / median[(mode, ranks)]:.2f}x | {ranks_text} |")
 print(f"fastest on 1 rank / one process: {median[('fastest', 1)] / median[('one-process', 1)]:.3f}; "
       f"reproducible / fastest on 1 rank: {median[('reproducible', 1)] / median[('fastest', 1)]:.2f}")
+PY
+: > "$out"
+
+echo "3. the ranks a rank exchanges its halo with (the mean over the ranks, and the most)"
+for ranks in 4 8 16 32 64; do
+  mpirun --oversubscribe -n "$ranks" "$program" --mode fastest --scene sedov --steps 1 >> "$out"
+done
+for ranks in 4 8 16 32; do
+  mpirun --oversubscribe -n "$ranks" "$program" --mode fastest --scene cloud --geometry 3d \
+    --spacing 0.4 --steps 5 >> "$out"
+done
+python3 - "$out" <<'PY'
+import json, sys
+rows = [json.loads(line) for line in open(sys.argv[1])]
+print("| scene | particles | ranks | halo ranks: mean, most | particles a rank | halo a rank (mean) |")
+print("|---|---|---|---|---|---|")
+for r in rows:
+    name = f"{r['scene']} {r['geometry']}" + (f" {r['spacing_mm']} mm" if r['scene'] == 'cloud' else "")
+    per = r['per_rank']
+    mean = sum(p['halo_ranks'] for p in per) / len(per)
+    most = max(p['most_halo_ranks'] for p in per)
+    print(f"| {name} | {r['particles']} | {r['ranks']} | {mean:.1f}, {most:.0f} | "
+          f"{r['particles'] / r['ranks']:.0f} | {sum(p['halo'] for p in per) / len(per):.0f} |")
 PY

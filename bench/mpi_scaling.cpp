@@ -2,7 +2,8 @@
 // mpirun on the debris cloud 4-1289 (timed after first contact) or the 3D Sedov blast, it times
 // `--steps` steps and prints one JSON line (rank 0): the wall time, particle·steps per second,
 // per rank the particles, mean halo particles and neighbour pairs (which the scaling model of
-// docs/performance.md rests on), the largest rank's pairs over the mean, the conservation of the
+// docs/performance.md rests on), the other ranks its halo was exchanged with (the mean over the
+// steps and the most), the largest rank's pairs over the mean, the conservation of the
 // run (every id once, mass, momentum), and a digest of every particle's final x, v, ρ, e and h in
 // id order (the same digest at every rank count in the reproducible mode). bench/mpi-scaling.sh
 // runs it interleaved.
@@ -127,12 +128,16 @@ void measure(const Options& o, int rank, int ranks, S& solver) {
   if constexpr (S::distributed) {
     MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPI_UNSIGNED_LONG, MPI_SUM, MPI_COMM_WORLD);
   }
-  std::size_t halo_sum = 0;
+  std::size_t halo_sum = 0, halo_ranks_sum = 0, halo_ranks_most = 0;
   MPI_Barrier(MPI_COMM_WORLD);
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < o.steps; ++k) {
     solver.step();
-    if constexpr (S::distributed) halo_sum += solver.domain().halo();
+    if constexpr (S::distributed) {
+      halo_sum += solver.domain().halo();
+      halo_ranks_sum += solver.domain().halo_ranks();
+      halo_ranks_most = std::max(halo_ranks_most, solver.domain().halo_ranks());
+    }
   }
   MPI_Barrier(MPI_COMM_WORLD);
   const double wall =
@@ -151,15 +156,17 @@ void measure(const Options& o, int rank, int ranks, S& solver) {
     balance_after = solver.domain().worst_balance_after_rebalance();
     rebalances = static_cast<double>(solver.domain().migrations()) - 1.0;
   }
-  const double mine[3] = {static_cast<double>(solver.particles().size()),
-                          static_cast<double>(halo_sum) / o.steps, pairs};
-  std::vector<double> per_rank(3 * static_cast<std::size_t>(ranks));
-  MPI_Gather(mine, 3, MPI_DOUBLE, per_rank.data(), 3, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  constexpr int columns = 5;
+  const double mine[columns] = {
+      static_cast<double>(solver.particles().size()), static_cast<double>(halo_sum) / o.steps,
+      pairs, static_cast<double>(halo_ranks_sum) / o.steps, static_cast<double>(halo_ranks_most)};
+  std::vector<double> per_rank(columns * static_cast<std::size_t>(ranks));
+  MPI_Gather(mine, columns, MPI_DOUBLE, per_rank.data(), columns, MPI_DOUBLE, 0, MPI_COMM_WORLD);
   if (rank != 0) return;
   double largest = 0.0, sum = 0.0;
   for (int r = 0; r < ranks; ++r) {
-    largest = std::max(largest, per_rank[3 * r + 2]);
-    sum += per_rank[3 * r + 2];
+    largest = std::max(largest, per_rank[columns * r + 2]);
+    sum += per_rank[columns * r + 2];
   }
   bool ids_once = all.size() == total;
   for (std::size_t i = 0; i < all.size(); ++i) ids_once = ids_once && all.id[i] == i;
@@ -187,8 +194,10 @@ void measure(const Options& o, int rank, int ranks, S& solver) {
       << ", \"momentum_change\": " << momentum_change / momentum_scale << ", \"digest\": \"" << hex
       << "\", \"per_rank\": [";
   for (int r = 0; r < ranks; ++r) {
-    out << (r ? ", " : "") << "{\"particles\": " << per_rank[3 * r]
-        << ", \"halo\": " << per_rank[3 * r + 1] << ", \"pairs\": " << per_rank[3 * r + 2] << "}";
+    const double* row = per_rank.data() + columns * r;
+    out << (r ? ", " : "") << "{\"particles\": " << row[0] << ", \"halo\": " << row[1]
+        << ", \"pairs\": " << row[2] << ", \"halo_ranks\": " << row[3]
+        << ", \"most_halo_ranks\": " << row[4] << "}";
   }
   out << "]}";
   std::cout << out.str() << std::endl;

@@ -312,7 +312,8 @@ TEST_CASE("a checkpoint written on 2 ranks resumes on 1 and on 4 ranks in the sa
   }
 }
 
-TEST_CASE("a 1D shock tube with held ends gives the same bits on 1 to 4 ranks") {
+//! Sod's tube in 1D, 400 particles on the left, with 8 held at either end.
+hvsph::Particles<hvsph::Line> held_tube() {
   using V = hvsph::Line::Vector;
   const int n = 400;
   const double dx = 1.0 / n, gamma = 1.4;
@@ -322,6 +323,12 @@ TEST_CASE("a 1D shock tube with held ends gives the same bits on 1 to 4 ranks") 
     scene.add(V((i + 0.5) * 8.0 * dx), V(0.0), dx, 0.125, 0.1 / ((gamma - 1.0) * 0.125), 1,
               i >= n / 8);
   }
+  return scene;
+}
+
+TEST_CASE("a 1D shock tube with held ends gives the same bits on 1 to 4 ranks") {
+  const auto scene = held_tube();
+  const double gamma = 1.4;
   hvsph::SolverSettings settings;
   settings.eta = 1.45;
   using I = hvsph::Riemann2;
@@ -336,6 +343,27 @@ TEST_CASE("a 1D shock tube with held ends gives the same bits on 1 to 4 ranks") 
       scene, {hvsph::IdealGas(gamma), hvsph::IdealGas(gamma)}, {}, settings);
   for (int k = 0; k < steps; ++k) alone.step();
   check_reproducible(scene, steps, make, in_id_order<hvsph::Line>(alone.particles()));
+}
+
+TEST_CASE("the halo is exchanged with the ranks within reach only (1D: the next shares)") {
+  // The tube's shares are segments in a row, each longer than the reach: a rank exchanges with
+  // the ranks on either side, an end one with one rank.
+  hvsph::SolverSettings settings;
+  settings.eta = 1.45;
+  using I = hvsph::Riemann2;
+  using Domain = hvsph::MpiDomain<>;
+  hvsph::Solver<hvsph::Line, hvsph::CubicBSpline, I, hvsph::IdealGas, Domain> solver(
+      held_tube(), {hvsph::IdealGas(1.4), hvsph::IdealGas(1.4)}, {}, settings, {}, {},
+      Domain(MPI_COMM_WORLD));
+  solver.step();
+  const auto& domain = solver.domain();
+  unsigned long partners = domain.halo_ranks(), total = 0, most = 0;
+  MPI_Allreduce(&partners, &total, 1, MPI_UNSIGNED_LONG, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(&partners, &most, 1, MPI_UNSIGNED_LONG, MPI_MAX, MPI_COMM_WORLD);
+  const auto ranks = static_cast<unsigned long>(domain.ranks());
+  CHECK(most == std::min(2ul, ranks - 1));
+  CHECK(total == 2 * (ranks - 1));
+  if (ranks > 1) CHECK(domain.halo() > 0);
 }
 
 TEST_CASE("an RZ two-material impact gives the same bits on 1 to 4 ranks (the axis ghosts)") {

@@ -49,10 +49,12 @@ enum class RankOrder { reproducible, fastest };
 //! computed (refresh()), so that every value the pair pass reads of a neighbour is its owner's.
 //! The halo takes part in the sums, gets no rates and is dropped after the evaluation (like the
 //! RZ axis ghosts, it has no state of its own).
-//! The time step is the smallest over the ranks; the budget is summed over every particle in
-//! the order of ids. The particles move between ranks (Zoltan's cuts made anew) at a step's start
-//! when the largest rank's neighbour pairs exceed imbalance_tolerance times the mean, checked
-//! every check_every steps; a saved evaluation (the leapfrog's) moves with them.
+//! A rank messages only the ranks it shares particles with (docs/architecture.md, "The domain":
+//! the halo's partners from the allgathered boxes, a repartition's by NBX), on a duplicate of
+//! the communicator. The time step is the smallest over the ranks; the budget is summed over
+//! every particle in the order of ids. The particles move between ranks (Zoltan's cuts made anew)
+//! at a step's start when the largest rank's neighbour pairs exceed imbalance_tolerance times the
+//! mean, checked every check_every steps; a saved evaluation (the leapfrog's) moves with them.
 template <RankOrder Order = RankOrder::reproducible>
 class MpiDomain {
  public:
@@ -74,6 +76,7 @@ class MpiDomain {
     detail::require(check_every >= 1, "MpiDomain", "check_every", ">= 1", check_every);
     MPI_Comm_rank(comm_, &rank_);
     MPI_Comm_size(comm_, &ranks_);
+    messages_ = DuplicateCommunicator(comm_);
   }
 
   int rank() const { return rank_; }
@@ -85,6 +88,9 @@ class MpiDomain {
   std::size_t halo() const { return halo_; }
   //! Times the particles moved between ranks (distribute() counts as the first).
   std::size_t migrations() const { return migrations_; }
+  //! The other ranks the last halo was exchanged with (each sent one message and got one): those
+  //! whose boxes lie within reach of this rank's (attach_halo).
+  std::size_t halo_ranks() const { return halo_partners_.to.size(); }
 
   //! Keeps this rank's share of the whole scene `p` (the same on every rank): a contiguous slice
   //! of it, then Zoltan's cuts with unit weights; every array of `companions` (one entry a
@@ -161,7 +167,7 @@ class MpiDomain {
       p.for_each_field(f);
       (f("companion", companions), ...);
     };
-    exchange(arrays, send, &keep);
+    exchange(arrays, send, nullptr, &keep);  // (the new owners found as NBX finds them)
     owned_ = p.size();
     ++migrations_;
   }
@@ -201,16 +207,22 @@ class MpiDomain {
       return sum;
     };
     std::vector<std::vector<std::uint32_t>> send(static_cast<std::size_t>(ranks_));
+    Partners partners;
     for (int r = 0; r < ranks_; ++r) {
-      if (r == rank_) continue;
+      if (r == rank_ || owned_ == 0) continue;  // a rank with no particles needs no halo
       const double* lower = boxes.data() + width * static_cast<std::size_t>(r);
       const double* upper = lower + dims;
       const double reach_there = upper[dims];
-      if (!(lower[0] <= upper[0])) continue;  // a rank with no particles needs no halo
+      if (!(lower[0] <= upper[0])) continue;  // nor sends one
+      // The test is symmetric, to the bit (both ranks compare the same two allgathered boxes and
+      // reaches), so r lists this rank exactly when this rank lists r: the two exchange one
+      // message each way, empty or not, and no other rank is messaged.
       const double widest = std::max(box[2 * dims], reach_there);
       if (!(squared_distance(lower, upper, box.data(), box.data() + dims) < widest * widest)) {
         continue;  // only the ranks nearby are looked at particle by particle
       }
+      partners.to.push_back(r);
+      partners.from.push_back(r);
       for (std::size_t i = 0; i < owned_; ++i) {
         const double* x = p.x[i].data();
         const double needed = std::max(reach[i], reach_there);
@@ -219,9 +231,10 @@ class MpiDomain {
         }
       }
     }
-    exchange([&](auto&& f) { p.for_each_field(f); }, send, nullptr);
+    exchange([&](auto&& f) { p.for_each_field(f); }, send, &partners, nullptr);
     halo_ = p.size() - owned_;
     halo_send_ = std::move(send);
+    halo_partners_ = std::move(partners);
   }
 
   //! Overwrites the halo's entries of `field` (one a particle, the halo after the first owned())
@@ -232,7 +245,7 @@ class MpiDomain {
   void refresh(std::vector<T>& field) const {
     std::vector<T> mine(field.begin(), field.begin() + static_cast<std::ptrdiff_t>(owned_));
     field.resize(owned_);
-    exchange([&](auto&& f) { f("refreshed", field); }, halo_send_, nullptr, &mine);
+    exchange([&](auto&& f) { f("refreshed", field); }, halo_send_, &halo_partners_, nullptr, &mine);
   }
 
   //! Drops the halo that attach_halo() appended.
@@ -338,16 +351,22 @@ class MpiDomain {
   void gather(P& p, int root, Arrays&... companions) const {
     std::vector<std::vector<std::uint32_t>> send(static_cast<std::size_t>(ranks_));
     std::vector<std::uint32_t> none;
+    Partners partners;  // every other rank sends to the root, which sends nothing
     if (rank_ != root) {
       send[static_cast<std::size_t>(root)].resize(p.size());
       std::iota(send[static_cast<std::size_t>(root)].begin(),
                 send[static_cast<std::size_t>(root)].end(), 0u);
+      partners.to.push_back(root);
+    } else {
+      for (int r = 0; r < ranks_; ++r) {
+        if (r != root) partners.from.push_back(r);
+      }
     }
     const auto arrays = [&](auto&& f) {
       p.for_each_field(f);
       (f("companion", companions), ...);
     };
-    exchange(arrays, send, rank_ == root ? nullptr : &none);
+    exchange(arrays, send, &partners, rank_ == root ? nullptr : &none);
     std::vector<std::uint32_t> order(p.size());
     std::iota(order.begin(), order.end(), 0u);
     std::sort(order.begin(), order.end(),
@@ -357,56 +376,189 @@ class MpiDomain {
   }
 
  private:
+  //! The ranks an exchange sends to and receives from, each in ascending order: a message, empty
+  //! or not, to each rank of `to` and from each of `from` (the other ranks' lists agree).
+  struct Partners {
+    std::vector<int> to, from;
+  };
+
+  //! A duplicate of a communicator (MPI_Comm_dup), freed with its owner unless MPI is finalised:
+  //! the exchanges' messages never meet the program's own.
+  class DuplicateCommunicator {
+   public:
+    DuplicateCommunicator() = default;
+    explicit DuplicateCommunicator(MPI_Comm of) { MPI_Comm_dup(of, &comm_); }
+    DuplicateCommunicator(DuplicateCommunicator&& other) noexcept
+        : comm_(std::exchange(other.comm_, MPI_COMM_NULL)) {}
+    DuplicateCommunicator& operator=(DuplicateCommunicator&& other) noexcept {
+      if (this != &other) {
+        release();
+        comm_ = std::exchange(other.comm_, MPI_COMM_NULL);
+      }
+      return *this;
+    }
+    DuplicateCommunicator(const DuplicateCommunicator&) = delete;
+    DuplicateCommunicator& operator=(const DuplicateCommunicator&) = delete;
+    ~DuplicateCommunicator() { release(); }
+    MPI_Comm get() const { return comm_; }
+
+   private:
+    void release() noexcept {
+      int finalised = 0;
+      MPI_Finalized(&finalised);
+      if (comm_ != MPI_COMM_NULL && !finalised) MPI_Comm_free(&comm_);
+      comm_ = MPI_COMM_NULL;
+    }
+    MPI_Comm comm_ = MPI_COMM_NULL;
+  };
+
+  static constexpr int listed_tag = 1;  //!< the messages of an exchange between listed partners
+  static constexpr int found_tag = 2;   //!< NBX's, 2 and 3 by turns
+
+  //! A count of particles as MPI takes it.
+  static int message_count(std::size_t particles) {
+    if (particles > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+      throw std::overflow_error("MpiDomain: more than INT_MAX particles in one message");
+    }
+    return static_cast<int>(particles);
+  }
+
   //! Sends particle send[r][k] of every array `arrays` visits (f(name, vector)) to rank r, and
   //! appends what the others send, in rank order; then, if `keep` is given, keeps only the
-  //! local entries it lists (in its order) ahead of the received ones.
-  //! (`source`, when given, is the one array's values to send, in place of its own.)
+  //! local entries it lists (in its order) ahead of the received ones. One message from a rank to
+  //! another, every array's entries packed in it, and only between the ranks `partners` lists;
+  //! without partners, to the ranks with entries in `send`, from the senders that NBX finds
+  //! (Hoefler, Siebert & Lumsdaine 2010, "Scalable communication protocols for dynamic sparse
+  //! data exchange", PPoPP, §3.3: synchronous sends, then a non-blocking barrier once they are
+  //! matched). (`source`, when given, is the one array's values to send, in place of its own.)
   template <class Arrays, class Source = std::vector<char>>
   void exchange(Arrays&& arrays, const std::vector<std::vector<std::uint32_t>>& send,
-                const std::vector<std::uint32_t>* keep, const Source* source = nullptr) const {
-    const std::size_t ranks = static_cast<std::size_t>(ranks_);
-    std::vector<int> send_count(ranks), receive_count(ranks);
-    for (std::size_t r = 0; r < ranks; ++r) send_count[r] = static_cast<int>(send[r].size());
-    MPI_Alltoall(send_count.data(), 1, MPI_INT, receive_count.data(), 1, MPI_INT, comm_);
+                const Partners* partners, const std::vector<std::uint32_t>* keep,
+                const Source* source = nullptr) const {
+    std::size_t particle_bytes = 0;  // every array's entry of one particle
     arrays([&](const char*, auto& field) {
       using T = typename std::decay_t<decltype(field)>::value_type;
       static_assert(std::is_trivially_destructible_v<T> && std::is_standard_layout_v<T>,
                     "MpiDomain: a field is sent as its bytes (numbers, Eigen's fixed sizes)");
-      constexpr int bytes = static_cast<int>(sizeof(T));
-      std::vector<int> send_bytes(ranks), send_at(ranks), receive_bytes(ranks), receive_at(ranks);
-      int total_send = 0, total_receive = 0;
-      for (std::size_t r = 0; r < ranks; ++r) {
-        send_bytes[r] = send_count[r] * bytes;
-        send_at[r] = total_send;
-        total_send += send_bytes[r];
-        receive_bytes[r] = receive_count[r] * bytes;
-        receive_at[r] = total_receive;
-        total_receive += receive_bytes[r];
+      particle_bytes += sizeof(T);
+    });
+    std::vector<int> to;
+    if (partners) {
+      to = partners->to;
+    } else {
+      for (int r = 0; r < ranks_; ++r) {
+        if (!send[static_cast<std::size_t>(r)].empty()) to.push_back(r);
       }
-      std::vector<T> outgoing;
-      outgoing.reserve(static_cast<std::size_t>(total_send / bytes));
+    }
+    // A message: one block an array, of its entries in the order of send[r].
+    std::vector<std::vector<char>> outgoing(to.size());
+    for (std::size_t k = 0; k < to.size(); ++k) {
+      outgoing[k].resize(send[static_cast<std::size_t>(to[k])].size() * particle_bytes);
+    }
+    std::size_t ahead = 0;  // the bytes of a particle's entries in the arrays packed before
+    arrays([&](const char*, auto& field) {
+      using T = typename std::decay_t<decltype(field)>::value_type;
       const auto& values = [&]() -> const std::vector<T>& {
         if constexpr (std::is_same_v<Source, std::vector<T>>) {
           if (source) return *source;
         }
         return field;
       }();
-      for (std::size_t r = 0; r < ranks; ++r) {
-        for (const std::uint32_t i : send[r]) outgoing.push_back(values[i]);
+      for (std::size_t k = 0; k < to.size(); ++k) {
+        const std::vector<std::uint32_t>& listed = send[static_cast<std::size_t>(to[k])];
+        char* out = outgoing[k].data() + listed.size() * ahead;
+        for (const std::uint32_t i : listed) {
+          std::memcpy(out, static_cast<const void*>(&values[i]), sizeof(T));
+          out += sizeof(T);
+        }
       }
-      std::vector<T> incoming(static_cast<std::size_t>(total_receive / bytes));
-      MPI_Alltoallv(outgoing.data(), send_bytes.data(), send_at.data(), MPI_BYTE, incoming.data(),
-                    receive_bytes.data(), receive_at.data(), MPI_BYTE, comm_);
+      ahead += sizeof(T);
+    });
+    const MPI_Comm comm = messages_.get();
+    MPI_Datatype particle = MPI_BYTE;  // one particle's entries: counts are of particles
+    MPI_Type_contiguous(static_cast<int>(particle_bytes), MPI_BYTE, &particle);
+    MPI_Type_commit(&particle);
+    const auto receive = [&](int from_rank, int tag, std::vector<char>& into) {
+      MPI_Status status;
+      MPI_Probe(from_rank, tag, comm, &status);
+      int count = 0;
+      MPI_Get_count(&status, particle, &count);
+      into.resize(static_cast<std::size_t>(count) * particle_bytes);
+      MPI_Recv(into.data(), count, particle, from_rank, tag, comm, MPI_STATUS_IGNORE);
+    };
+    std::vector<MPI_Request> sent(to.size(), MPI_REQUEST_NULL);
+    std::vector<std::pair<int, std::vector<char>>> incoming;  // (the sender, its message)
+    if (partners) {
+      for (std::size_t k = 0; k < to.size(); ++k) {
+        MPI_Isend(outgoing[k].data(), message_count(send[static_cast<std::size_t>(to[k])].size()),
+                  particle, to[k], listed_tag, comm, &sent[k]);
+      }
+      incoming.resize(partners->from.size());
+      for (std::size_t k = 0; k < incoming.size(); ++k) {
+        incoming[k].first = partners->from[k];
+        receive(incoming[k].first, listed_tag, incoming[k].second);
+      }
+    } else {
+      // A rank leaves an NBX exchange only once every rank has entered its barrier, so the next
+      // exchange's messages may meet this one's: they carry the other tag.
+      const int tag = found_tag + static_cast<int>(discoveries_++ % 2);
+      for (std::size_t k = 0; k < to.size(); ++k) {
+        MPI_Issend(outgoing[k].data(), message_count(send[static_cast<std::size_t>(to[k])].size()),
+                   particle, to[k], tag, comm, &sent[k]);
+      }
+      MPI_Request barrier = MPI_REQUEST_NULL;
+      for (bool all_matched = false;;) {
+        int waiting = 0;
+        MPI_Status status;
+        MPI_Iprobe(MPI_ANY_SOURCE, tag, comm, &waiting, &status);
+        if (waiting) {
+          incoming.emplace_back(status.MPI_SOURCE, std::vector<char>());
+          receive(status.MPI_SOURCE, tag, incoming.back().second);
+          continue;
+        }
+        int done = 0;
+        if (!all_matched) {
+          MPI_Testall(static_cast<int>(sent.size()), sent.data(), &done, MPI_STATUSES_IGNORE);
+          if (done) {
+            all_matched = true;
+            MPI_Ibarrier(comm, &barrier);
+          }
+        } else {
+          MPI_Test(&barrier, &done, MPI_STATUS_IGNORE);
+          if (done) break;
+        }
+      }
+      std::sort(incoming.begin(), incoming.end(),
+                [](const auto& a, const auto& b) { return a.first < b.first; });
+    }
+    MPI_Waitall(static_cast<int>(sent.size()), sent.data(), MPI_STATUSES_IGNORE);
+    MPI_Type_free(&particle);
+    std::vector<std::size_t> count(incoming.size());
+    std::size_t received = 0;
+    for (std::size_t k = 0; k < incoming.size(); ++k) {
+      count[k] = incoming[k].second.size() / particle_bytes;
+      received += count[k];
+    }
+    ahead = 0;
+    arrays([&](const char*, auto& field) {
+      using T = typename std::decay_t<decltype(field)>::value_type;
       if (keep) {
         std::vector<T> kept;
-        kept.reserve(keep->size() + incoming.size());
+        kept.reserve(keep->size() + received);
         for (const std::uint32_t i : *keep) kept.push_back(field[i]);
         field.swap(kept);
       }
-      field.insert(field.end(), incoming.begin(), incoming.end());
+      std::size_t at = field.size();
+      field.resize(at + received);
+      for (std::size_t k = 0; k < incoming.size(); ++k) {  // in the senders' rank order
+        if (count[k] == 0) continue;
+        std::memcpy(static_cast<void*>(field.data() + at),
+                    incoming[k].second.data() + count[k] * ahead, count[k] * sizeof(T));
+        at += count[k];
+      }
+      ahead += sizeof(T);
     });
   }
-
   template <class P>
   static void keep_only(P& p, const std::vector<std::uint32_t>& kept) {
     p.for_each_field([&](const char*, auto& field) { keep_only_entries(field, kept); });
@@ -521,6 +673,10 @@ class MpiDomain {
   int check_every_;
   std::size_t owned_ = 0, halo_ = 0, migrations_ = 0;
   std::vector<std::vector<std::uint32_t>> halo_send_;  //!< the particles sent as each rank's halo
+  Partners halo_partners_;                             //!< the ranks the halo is exchanged with
+  DuplicateCommunicator messages_;    //!< the exchanges' point-to-point messages, apart from the
+                                      //!< program's own on comm_
+  mutable unsigned discoveries_ = 0;  //!< exchanges made with NBX (their tags alternate)
   std::size_t repartitioned_at_ = 0;  //!< the step at whose start the particles last moved
   bool rebalanced_ = false;           //!< whether they have moved since distribute()
   double worst_after_ = 1.0;
