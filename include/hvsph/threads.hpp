@@ -11,6 +11,11 @@
 //! `interval` (every `first_interval` for the first samples); the busy cores are the lower median
 //! of the last `window` samples. Elsewhere, or with OMP_DYNAMIC=false (OpenMP's "do not adjust the
 //! team"), the team is OpenMP's setting alone.
+//!
+//! Several processes of one run on a machine (MPI ranks: MpiDomain calls share_cores_among) share
+//! its cores: OpenMP's default team, every core, in each would put ranks × cores threads on the
+//! cores. The default then takes the rank's share, max(1, cores / processes); a count the user
+//! sets (OMP_NUM_THREADS, omp_set_num_threads, before or after) stands.
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -177,7 +182,34 @@ inline LoadAwareTeam& load_aware_team() {
   return team;
 }
 
+//! A process's share of `cores` cores that `processes` processes share: max(1, cores / processes).
+inline int core_share_team(int cores, int processes) {
+  return std::max(1, cores / std::max(1, processes));
+}
+
 }  // namespace detail
+
+//! Shares the machine's cores among `processes` processes of one run on it (MpiDomain calls it
+//! with its ranks on this node; the latest call holds): while OpenMP's setting is its default,
+//! the solver's team takes at most max(1, cores / processes) threads. A count the user sets stands:
+//! with OMP_NUM_THREADS set, or omp_set_num_threads already called for another count than
+//! OpenMP's default (omp_get_num_procs), there is no share, and a later omp_set_num_threads for
+//! another count lifts it. `processes` = 1 lifts it too.
+inline void share_cores_among(int processes) {
+  detail::CoreShare& share = detail::core_share();
+  share.threads.store(0, std::memory_order_relaxed);
+  share.for_setting.store(0, std::memory_order_relaxed);
+  if (processes <= 1) return;
+#if defined(_OPENMP)
+  const char* count = std::getenv("OMP_NUM_THREADS");
+  const bool user_set =
+      (count != nullptr && *count != '\0') || omp_get_max_threads() != omp_get_num_procs();
+  if (user_set) return;
+  share.threads.store(detail::core_share_team(detail::LoadAwareTeam::cores(), processes),
+                      std::memory_order_relaxed);
+  share.for_setting.store(omp_get_max_threads(), std::memory_order_relaxed);
+#endif
+}
 
 //! Whether the solver's parallel loops leave the cores that other processes keep busy (on by
 //! default where the load can be read: Linux, unless OMP_DYNAMIC=false); results are the same

@@ -21,11 +21,14 @@
 #include <hvsph/scene/bodies.hpp>
 #include <hvsph/scene/sedov.hpp>
 #include <hvsph/solver.hpp>
+#include <hvsph/threads.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <filesystem>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -364,6 +367,48 @@ TEST_CASE("the halo is exchanged with the ranks within reach only (1D: the next 
   CHECK(most == std::min(2ul, ranks - 1));
   CHECK(total == 2 * (ranks - 1));
   if (ranks > 1) CHECK(domain.halo() > 0);
+}
+
+TEST_CASE(
+    "the default team shares the node's cores among its ranks; a count the user sets stands") {
+#if defined(_OPENMP)
+  const int before = omp_get_max_threads();
+  const bool following = hvsph::follows_machine_load();
+  hvsph::follow_machine_load(false);  // the team: OpenMP's setting and the share alone
+  const char* given = std::getenv("OMP_NUM_THREADS");
+  const std::string saved = given ? given : "";
+  unsetenv("OMP_NUM_THREADS");
+  omp_set_num_threads(omp_get_num_procs());  // OpenMP's default, as if nothing had been set
+  MPI_Comm node = MPI_COMM_NULL;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, world_rank(), MPI_INFO_NULL, &node);
+  int on_node = 1;
+  MPI_Comm_size(node, &on_node);
+  MPI_Comm_free(&node);
+  const int share = std::max(1, hvsph::detail::LoadAwareTeam::cores() / on_node);
+  {
+    const hvsph::MpiDomain<> domain(MPI_COMM_WORLD);
+    CAPTURE(on_node);
+    CHECK(hvsph::solver_threads() == std::min(omp_get_num_procs(), share));
+    MESSAGE(on_node << " ranks on " << hvsph::detail::LoadAwareTeam::cores()
+                    << " cores: OpenMP's default " << omp_get_num_procs() << ", the team "
+                    << hvsph::solver_threads());
+    omp_set_num_threads(omp_get_num_procs() + 1);  // the user's count, set afterwards, stands
+    CHECK(hvsph::solver_threads() == omp_get_num_procs() + 1);
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  setenv("OMP_NUM_THREADS", "1", 1);  // a count the user gave: no share
+  {
+    const hvsph::MpiDomain<> domain(MPI_COMM_WORLD);
+    CHECK(hvsph::solver_threads() == omp_get_num_procs());
+  }
+  if (given) {
+    setenv("OMP_NUM_THREADS", saved.c_str(), 1);
+  } else {
+    unsetenv("OMP_NUM_THREADS");
+  }
+  omp_set_num_threads(before);
+  hvsph::follow_machine_load(following);
+#endif
 }
 
 TEST_CASE("an RZ two-material impact gives the same bits on 1 to 4 ranks (the axis ghosts)") {

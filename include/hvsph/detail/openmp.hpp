@@ -38,11 +38,31 @@ inline std::atomic<int>& team_limit() {
   return limit;
 }
 
+//! The share of the node's cores that the default team takes when other processes of the run
+//! share the node (hvsph::share_cores_among, threads.hpp), and the OpenMP setting
+//! (omp_get_max_threads) it was made for: it holds only while that setting is unchanged, so that a
+//! count the user sets afterwards stands. 0 and 0: no share.
+struct CoreShare {
+  std::atomic<int> threads{0};
+  std::atomic<int> for_setting{0};
+};
+inline CoreShare& core_share() {
+  static CoreShare share;
+  return share;
+}
+
 //! Threads the library's next parallel region takes: OpenMP's setting (omp_get_max_threads),
-//! at most team_limit(); 1 without OpenMP.
+//! at most team_limit(), and at most the node's share while that setting is the one the share
+//! was made for; 1 without OpenMP.
 inline int team_threads() {
 #if defined(_OPENMP)
-  return std::max(1, std::min(omp_get_max_threads(), team_limit().load(std::memory_order_relaxed)));
+  const int setting = omp_get_max_threads();
+  int most = std::min(setting, team_limit().load(std::memory_order_relaxed));
+  const CoreShare& share = core_share();
+  if (setting == share.for_setting.load(std::memory_order_relaxed)) {
+    most = std::min(most, share.threads.load(std::memory_order_relaxed));
+  }
+  return std::max(1, most);
 #else
   return 1;
 #endif

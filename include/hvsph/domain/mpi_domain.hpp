@@ -31,6 +31,7 @@
 #include "hvsph/analysis/conservation.hpp"
 #include "hvsph/detail/input_checks.hpp"
 #include "hvsph/particles.hpp"
+#include "hvsph/threads.hpp"
 
 namespace hvsph {
 
@@ -51,10 +52,12 @@ enum class RankOrder { reproducible, fastest };
 //! RZ axis ghosts, it has no state of its own).
 //! A rank messages only the ranks it shares particles with (docs/architecture.md, "The domain":
 //! the halo's partners from the allgathered boxes, a repartition's by NBX), on a duplicate of
-//! the communicator. The time step is the smallest over the ranks; the budget is summed over
-//! every particle in the order of ids. The particles move between ranks (Zoltan's cuts made anew)
-//! at a step's start when the largest rank's neighbour pairs exceed imbalance_tolerance times the
-//! mean, checked every check_every steps; a saved evaluation (the leapfrog's) moves with them.
+//! the communicator. Its ranks on a node share the node's cores (share_cores_among: OpenMP's
+//! default team, unless the user sets a count, takes max(1, cores / ranks there)). The time step
+//! is the smallest over the ranks; the budget is summed over every particle in the order of ids.
+//! The particles move between ranks (Zoltan's cuts made anew) at a step's start when the largest
+//! rank's neighbour pairs exceed imbalance_tolerance times the mean, checked every check_every
+//! steps; a saved evaluation (the leapfrog's) moves with them.
 template <RankOrder Order = RankOrder::reproducible>
 class MpiDomain {
  public:
@@ -77,6 +80,12 @@ class MpiDomain {
     MPI_Comm_rank(comm_, &rank_);
     MPI_Comm_size(comm_, &ranks_);
     messages_ = DuplicateCommunicator(comm_);
+    MPI_Comm node = MPI_COMM_NULL;  // this rank's fellows on its node (MPI 3.1, §6.4.2)
+    MPI_Comm_split_type(comm_, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &node);
+    int on_node = 1;
+    MPI_Comm_size(node, &on_node);
+    MPI_Comm_free(&node);
+    share_cores_among(on_node);  // the default team: the node's cores over its ranks
   }
 
   int rank() const { return rank_; }
