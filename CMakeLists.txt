@@ -66,6 +66,7 @@ if(HVSPH_MPI)
   find_library(HVSPH_ZOLTAN_LIBRARY NAMES trilinos_zoltan zoltan REQUIRED)
   add_library(hvsph_mpi INTERFACE)
   add_library(hvsph::mpi ALIAS hvsph_mpi)
+  set_target_properties(hvsph_mpi PROPERTIES EXPORT_NAME mpi)
   target_include_directories(hvsph_mpi SYSTEM INTERFACE ${HVSPH_ZOLTAN_INCLUDE_DIR})
   target_link_libraries(hvsph_mpi INTERFACE hvsph::hvsph MPI::MPI_CXX ${HVSPH_ZOLTAN_LIBRARY})
 endif()
@@ -83,6 +84,16 @@ install(EXPORT hvsph-targets
   FILE hvsph-targets.cmake
   NAMESPACE hvsph::
   DESTINATION ${HVSPH_INSTALL_CMAKEDIR})
+
+# hvsph::mpi in a set of its own, which the package config includes where MPI is found (the
+# component `mpi`); Zoltan's header and library by the paths this build found.
+if(HVSPH_MPI)
+  install(TARGETS hvsph_mpi EXPORT hvsph-mpi-targets)
+  install(EXPORT hvsph-mpi-targets
+    FILE hvsph-mpi-targets.cmake
+    NAMESPACE hvsph::
+    DESTINATION ${HVSPH_INSTALL_CMAKEDIR})
+endif()
 
 configure_package_config_file(
   "${CMAKE_CURRENT_SOURCE_DIR}/cmake/hvsph-config.cmake.in"

@@ -52,16 +52,11 @@ struct Options {
   hvsph::SolverSettings settings = hvsph::debris_cloud_settings();
 };
 
+using hvsph_examples::last_good_name;
+
 //! The name of snapshot k: a .vtu, or on several ranks the .pvtu that joins their pieces.
 std::string snapshot_name(int k, int ranks) {
-  char name[32];
-  std::snprintf(name, sizeof name, ranks > 1 ? "snapshot_%04d.pvtu" : "snapshot_%04d.vtu", k);
-  return name;
-}
-
-//! The file a rank writes its last good state to.
-std::string last_good_name(int rank, int ranks) {
-  return ranks > 1 ? "last_good_" + std::to_string(rank) + ".vtu" : "last_good.vtu";
+  return hvsph_examples::snapshot_name("snapshot", k, ranks);
 }
 
 //! Names that the run writes into the output directory, to refuse replacing a user's files.
@@ -69,11 +64,8 @@ std::vector<fs::path> outputs_in(const fs::path& dir, int snapshots, int ranks) 
   std::vector<fs::path> files{dir / "summary.json", dir / "cloud.png", dir / "snapshots.pvd"};
   for (int r = 0; r < ranks; ++r) files.push_back(dir / last_good_name(r, ranks));
   for (int k = 0; k <= snapshots; ++k) {
-    const std::string snapshot = snapshot_name(k, ranks);
-    files.push_back(dir / snapshot);
-    for (int r = 0; r < ranks && ranks > 1; ++r) {  // the pieces (write_distributed_vtu)
-      files.push_back(dir /
-                      (fs::path(snapshot).stem().string() + "_" + std::to_string(r) + ".vtu"));
+    for (const fs::path& f : hvsph_examples::snapshot_files(dir / snapshot_name(k, ranks), ranks)) {
+      files.push_back(f);
     }
     char name[32];
     std::snprintf(name, sizeof name, "cloud_%04d.png", k);
@@ -243,11 +235,9 @@ int run(const Options& o, const hvsph::DebrisCloudCase& c, const hvsph::DebrisCl
     using Store = std::decay_t<decltype(solver.particles())>;
     std::optional<Store> gathered;  // on several ranks: every rank's particles, on rank 0
     const std::string name = snapshot_name(k, ranks.ranks());
-    if constexpr (std::decay_t<decltype(solver)>::distributed) {
-      if (ranks.ranks() > 1) {
-        gathered = solver.domain().gathered(solver.particles());
-        hvsph::write_distributed_vtu(solver, dir / name, {.time = t});
-      }
+    if (hvsph_examples::split_over_ranks(solver)) {
+      gathered = hvsph_examples::gathered_if_split(solver);
+      hvsph_examples::write_snapshot(solver, dir / name, {.time = t});
     }
     const auto& p = gathered ? *gathered : solver.particles();
     if (!gathered) {
@@ -279,7 +269,7 @@ int run(const Options& o, const hvsph::DebrisCloudCase& c, const hvsph::DebrisCl
   const auto result = [&] {
     if constexpr (Domain::distributed) {
       return hvsph::simulate_debris_cloud<D, I, M, Domain>(scene, snapshots, on_snapshot,
-                                                           o.settings, I{}, Domain(MPI_COMM_WORLD));
+                                                           o.settings, I{}, Domain());
     } else {
       return hvsph::simulate_debris_cloud<D, I, M>(scene, snapshots, on_snapshot, o.settings);
     }

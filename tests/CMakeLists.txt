@@ -123,6 +123,7 @@ add_test(NAME consumer_install
   COMMAND ${CMAKE_COMMAND}
     ${hvsph_consumer_common_args}
     -DMODE=install
+    -DEXPECT_MPI=${HVSPH_MPI}
     -DHVSPH_BUILD_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-install
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)

@@ -51,6 +51,27 @@ else()
   message(FATAL_ERROR "run_consumer.cmake: unknown MODE '${MODE}'")
 endif()
 
+# A build with HVSPH_MPI (-DEXPECT_MPI=ON) installs hvsph::mpi: a project that asks for the
+# component `mpi` finds it, linking MPI's C interface (configured only: what it links is the
+# check; the MPI tests build the domain's code).
+if(MODE STREQUAL "install" AND EXPECT_MPI)
+  set(mpi_project "${WORK_DIR}/mpi-consumer")
+  file(WRITE "${mpi_project}/CMakeLists.txt" [=[
+cmake_minimum_required(VERSION 3.25)
+project(hvsph_mpi_consumer CXX)
+find_package(hvsph 0.1 REQUIRED COMPONENTS mpi)
+get_target_property(linked hvsph::mpi INTERFACE_LINK_LIBRARIES)
+if(NOT "MPI::MPI_CXX" IN_LIST linked OR NOT "hvsph::hvsph" IN_LIST linked)
+  message(FATAL_ERROR "hvsph::mpi links ${linked}: expected hvsph::hvsph and MPI::MPI_CXX")
+endif()
+message(STATUS "hvsph::mpi links ${linked}")
+]=])
+  message(STATUS "Configuring a consumer of hvsph::mpi")
+  execute_process(COMMAND "${CMAKE_COMMAND}" -S "${mpi_project}" -B "${mpi_project}/build"
+      "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}"
+    COMMAND_ERROR_IS_FATAL ANY)
+endif()
+
 message(STATUS "Configuring consumer (${MODE})")
 execute_process(COMMAND "${CMAKE_COMMAND}" ${configure_args} COMMAND_ERROR_IS_FATAL ANY)
 

@@ -18,6 +18,12 @@ target_sources(hvsph_run PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/schemes_rz.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/schemes_3d.cpp)
 target_link_libraries(hvsph_run PRIVATE nlohmann_json::nlohmann_json)
+# With HVSPH_MPI it runs RZ and 3D scenes under mpirun (run.hpp, RunSolver), on one rank with the
+# bits of a build without it.
+if(HVSPH_MPI)
+  target_link_libraries(hvsph_run PRIVATE hvsph::mpi)
+  target_compile_definitions(hvsph_run PRIVATE HVSPH_EXAMPLES_MPI)
+endif()
 set_target_properties(hvsph_run PROPERTIES OUTPUT_NAME hvsph-run)
 install(TARGETS hvsph_run RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
@@ -298,6 +304,20 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
 
   set_tests_properties(${hvsph_run_tests} PROPERTIES LABELS cli TIMEOUT 120
     ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
+  # With HVSPH_MPI: the restart scene on one process and on 2 ranks (its velocities within
+  # round-off: the fastest mode sums in another order on 2 ranks), its 2-rank checkpoint
+  # continued on one process, interrupted on 2 ranks, and a 1d scene refused on 2 ranks.
+  if(HVSPH_MPI AND HVSPH_PYTHON3)
+    add_test(NAME hvsph_run_cli_mpi
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=mpi
+        -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DPYTHON=${HVSPH_PYTHON3} -DTOLERANCE=1e-10
+        -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/test-scenes/restart.json
+        -DSCENE_1D=${hvsph_scenes}/shock-tube-seed.json
+        -DDIR=${hvsph_run_out}/mpi -P ${hvsph_run_check})
+    set_tests_properties(hvsph_run_cli_mpi PROPERTIES LABELS "cli;mpi" TIMEOUT 300
+      ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endif()
   # The scene of docs/scene-files.md's "Example", as a newcomer copies it out; with the
   # interrupted restart and the dry run, the rest of the `newcomer` label.
   add_test(NAME newcomer_doc_scene

@@ -10,7 +10,8 @@
 #           DIR-restart: the final snapshot -DFINAL=<snapshot_k.vtu> and the summary's velocities
 #           are the same bit for bit; with -DINTERRUPT=ON also the scene's last latest.ckp
 #           continued, and a run interrupted halfway and continued with the command it prints,
-#           in its own directory.
+#           in its own directory; the checkpoint refused by another scene (a body's velocity
+#           changed) and by the scene with another --coarsen.
 # threads:  the scene (ARGS) with --threads 1, then --threads 2: the same FINAL snapshot.
 # existing: a second run into DIR exits 2 and leaves summary.json as it was.
 # dry:      --dry-run (ARGS): exit 0, the estimates on stdout, DIR not created, -DEXPECT=<text>
@@ -18,6 +19,12 @@
 # fault:    the run blows up: exit 1, stderr names the step, the particle and every text of
 #           -DEXPECT=<t1|t2|...>; DIR/last_good.vtu holds the last good state, summary.json
 #           says the run failed and where.
+# mpi:      the scene (an RZ or 3D impact with a checkpoint; ARGS) on one process and on 2 ranks
+#           under -DMPIEXEC=<mpiexec>: the same particles, cloud velocities within round-off
+#           (-DTOLERANCE=<fraction>), each snapshot a .pvtu of 2 pieces listed in the .pvd, the CSV
+#           of every particle; the 2-rank checkpoint continued on one process to the same
+#           velocities within TOLERANCE; a run on 2 ranks interrupted halfway (exit 130 on every
+#           rank, interrupted.ckp); a 1d scene -DSCENE_1D=<file> refused on 2 ranks.
 # setup:    the scene (ARGS) runs with the compiled scheme -DSCHEME=<name>; the summary has
 #           -DKEY=<sedov|noh|plate_impact|impact> (sedov, noh: with a measured shock radius), its
 #           -DERROR_KEY=<relative error> within -DTOLERANCE=<fraction> where given, the mass
@@ -68,6 +75,35 @@ if(MODE STREQUAL "fault")
   return()
 endif()
 
+if(MODE STREQUAL "mpi")
+  file(REMOVE_RECURSE "${DIR}-2" "${DIR}-2-continued" "${DIR}-2-interrupted" "${DIR}-1d")
+  set(ranks ${MPIEXEC} -n 2 --oversubscribe)
+  # (no other option between the launcher and the program: Open MPI reads its own until then)
+  macro(on_ranks)
+    execute_process(COMMAND ${ranks} "${PROGRAM}" ${args} ${ARGN}
+      RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    set(shown "on 2 ranks: ${args} ${ARGN}\n  exit: ${rc}\n  stdout: ${out}\n  stderr: ${err}")
+  endmacro()
+  # |a/b - 1| <= TOLERANCE for `key` of the impact summaries
+  macro(expect_close what summary_a summary_b)
+    foreach(key front_velocity centroid_velocity rear_velocity)
+      string(JSON a GET "${summary_a}" impact ${key})
+      string(JSON b GET "${summary_b}" impact ${key})
+      if(a EQUAL 0 OR b EQUAL 0)
+        message(FATAL_ERROR "${what}: ${key} ${a} and ${b}")
+      endif()
+      # (CMake has no floating point)
+      execute_process(COMMAND ${PYTHON} -c
+          "import sys; a, b, t = map(float, sys.argv[1:]); sys.exit(0 if abs(a / b - 1) <= t else 1)"
+          "${a}" "${b}" "${TOLERANCE}" RESULT_VARIABLE close)
+      message(STATUS "${what}: ${key} ${a} and ${b}")
+      if(NOT close EQUAL 0)
+        message(FATAL_ERROR "${what}: ${key} ${a} and ${b} differ by more than ${TOLERANCE}")
+      endif()
+    endforeach()
+  endmacro()
+endif()
+
 if(MODE STREQUAL "threads")
   run_program("${SCENE}" --quiet --output-dir "${DIR}" --threads 1)
 else()
@@ -77,6 +113,70 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "exit ${rc}\n${shown}")
 endif()
 file(READ "${DIR}/summary.json" summary)
+
+if(MODE STREQUAL "mpi")
+  string(JSON particles GET "${summary}" particles)
+  string(JSON steps GET "${summary}" steps)
+  on_ranks("${SCENE}" --quiet --output-dir "${DIR}-2")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the run on 2 ranks failed\n${shown}")
+  endif()
+  file(READ "${DIR}-2/summary.json" two)
+  string(JSON two_ranks GET "${two}" ranks)
+  string(JSON two_particles GET "${two}" particles)
+  if(NOT two_ranks EQUAL 2 OR NOT two_particles EQUAL particles)
+    message(FATAL_ERROR "summary on 2 ranks: ranks ${two_ranks}, ${two_particles} particles "
+      "(one process: ${particles})")
+  endif()
+  expect_close("one process and 2 ranks" "${summary}" "${two}")
+  file(READ "${DIR}-2/snapshots.pvd" series)
+  foreach(k 0000 0004)
+    foreach(f snapshot_${k}.pvtu snapshot_${k}_0.vtu snapshot_${k}_1.vtu)
+      if(NOT EXISTS "${DIR}-2/${f}")
+        message(FATAL_ERROR "no ${f} on 2 ranks")
+      endif()
+    endforeach()
+    string(FIND "${series}" "snapshot_${k}.pvtu" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "snapshots.pvd does not list snapshot_${k}.pvtu:\n${series}")
+    endif()
+  endforeach()
+  file(STRINGS "${DIR}-2/snapshot_0004.csv" rows)
+  list(LENGTH rows lines)
+  math(EXPR expected "${particles} + 1")
+  if(NOT lines EQUAL expected)
+    message(FATAL_ERROR "snapshot_0004.csv on 2 ranks: ${lines} lines, ${expected} expected")
+  endif()
+  # the checkpoint of 2 ranks, continued on one process
+  run_program("${SCENE}" --quiet --output-dir "${DIR}-2-continued" --restart
+    "${DIR}-2/checkpoint_0000.ckp")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the checkpoint of 2 ranks did not continue on one process\n${shown}")
+  endif()
+  file(READ "${DIR}-2-continued/summary.json" continued)
+  expect_close("2 ranks and their checkpoint continued on one" "${two}" "${continued}")
+  # interrupted halfway on 2 ranks: every rank stops after the same step
+  math(EXPR half "${steps} / 2")
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env HVSPH_RUN_INTERRUPT_AT_STEP=${half}
+      ${ranks} "${PROGRAM}" ${args} "${SCENE}" --quiet --output-dir "${DIR}-2-interrupted"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(shown "interrupted on 2 ranks at step ${half}\n  exit: ${rc}\n  stderr: ${err}")
+  if(NOT rc EQUAL 130 OR NOT EXISTS "${DIR}-2-interrupted/interrupted.ckp")
+    message(FATAL_ERROR "expected exit 130 and interrupted.ckp\n${shown}")
+  endif()
+  file(READ "${DIR}-2-interrupted/summary.json" isummary)
+  string(JSON isteps GET "${isummary}" steps)
+  if(NOT isteps EQUAL half)
+    message(FATAL_ERROR "interrupted on 2 ranks at step ${isteps}, not ${half}\n${shown}")
+  endif()
+  # a 1d scene on 2 ranks: refused before any work
+  on_ranks("${SCENE_1D}" --quiet --output-dir "${DIR}-1d")
+  expect_refused("a 1d scene runs on one process, and this run was started on 2 ranks")
+  if(EXISTS "${DIR}-1d")
+    message(FATAL_ERROR "the refused 1d run created ${DIR}-1d")
+  endif()
+  return()
+endif()
 
 if(MODE STREQUAL "debris")
   string(REPLACE "|" ";" example_args "${EXAMPLE_ARGS}")
@@ -155,6 +255,25 @@ if(MODE STREQUAL "restart")
   if(NOT a STREQUAL b)
     message(FATAL_ERROR "steps: ${a} uninterrupted, ${b} restarted")
   endif()
+  # The checkpoint with another scene (its first body at another velocity) and with another
+  # --coarsen: refused
+  file(READ "${SCENE}" scene_text)
+  string(JSON velocity GET "${scene_text}" bodies 0 velocity)
+  set(other_velocity 0.5)
+  if(velocity EQUAL 0.5)
+    set(other_velocity 0.25)
+  endif()
+  string(JSON other SET "${scene_text}" bodies 0 velocity "${other_velocity}")
+  file(WRITE "${DIR}-other.json" "${other}")
+  file(REMOVE_RECURSE "${DIR}-other")
+  execute_process(COMMAND "${PROGRAM}" ${args} "${DIR}-other.json" --quiet --output-dir
+      "${DIR}-other" --restart "${DIR}/checkpoint_0000.ckp"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(shown "another scene\n  exit: ${rc}\n  stderr: ${err}")
+  expect_refused("--restart: the checkpoint is of another scene: \"bodies\" differs")
+  run_program("${SCENE}" --quiet --output-dir "${DIR}-other" --coarsen 2 --restart
+    "${DIR}/checkpoint_0000.ckp")
+  expect_refused("--restart: the checkpoint is of another scene: it was written with --coarsen 1")
   if(NOT INTERRUPT)
     return()
   endif()

@@ -8,6 +8,10 @@
 // 128 + the signal (130 for Ctrl-C, 143 for SIGTERM) when a signal stopped it: the step was
 // finished, <output-dir>/interrupted.ckp and summary.json written and the command that
 // continues the run printed (a second signal stops at once).
+// Built with HVSPH_MPI, `mpirun -n R hvsph-run SCENE_FILE ...` runs an RZ or 3D scene on R ranks
+// (program_ranks.hpp): the same options and outputs, the snapshots then .pvtu files of one piece
+// a rank, each rank's last good state last_good_<rank>.vtu, and the checkpoints one file that
+// restarts at any rank count.
 #include <CLI/CLI.hpp>
 
 #ifdef _OPENMP
@@ -27,6 +31,7 @@
 #include <hvsph/version.hpp>
 
 #include "../fault_output.hpp"
+#include "../program_ranks.hpp"
 #include "build.hpp"
 #include "interrupt.hpp"
 #include "parse.hpp"
@@ -79,7 +84,10 @@ void list_schemes() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const hvsph_examples::ProgramRanks ranks(argc, argv);
   runner::catch_interrupts();  // from the start: a Ctrl-C while the scene is checked is no crash
+  // (every rank finds the same problems of the scene and options; rank 0 prints them)
+  std::ostream& errors = ranks.writes() ? std::cerr : hvsph_examples::no_output();
   CLI::App app{"hvsph-run: runs an hvsph scene file (docs/scene-files.md)"};
   app.set_version_flag("--version", std::string("hvsph-run (hvsph ") + hvsph::version_string + ")");
   std::string scene_file;
@@ -109,9 +117,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return app.exit(e, ranks.writes() ? std::cout : hvsph_examples::no_output(), errors) == 0 ? 0
+                                                                                              : 2;
   }
   if (list) {
+    if (!ranks.writes()) return 0;
     list_schemes();
     return 0;
   }
@@ -136,16 +146,24 @@ int main(int argc, char** argv) {
         runner::apply_overrides(scene, given("--coarsen") ? std::optional(coarsen) : std::nullopt,
                                 given("--end-time") ? std::optional(end_time) : std::nullopt);
     if (!quiet) {
-      for (const std::string& note : notes) std::cerr << "hvsph-run: " << note << "\n";
+      for (const std::string& note : notes) errors << "hvsph-run: " << note << "\n";
     }
     runner::check_buildable(scene);
     check_bodies(scene);
     if (scene.courant > 1.0) {  // allowed (a run made to fail), but never what one means
-      std::cerr << "hvsph-run: warning: solver.courant " << hvsph::detail::to_text(scene.courant)
-                << " is above 1: a signal crosses more than a smoothing length in a step, and "
-                   "runs are unstable (the default is 0.3)\n";
+      errors << "hvsph-run: warning: solver.courant " << hvsph::detail::to_text(scene.courant)
+             << " is above 1: a signal crosses more than a smoothing length in a step, and "
+                "runs are unstable (the default is 0.3)\n";
     }
     scheme = &runner::scheme_for(scene);
+    if (ranks.ranks() > 1 && !runner::dimension_runs_on_ranks(scene.dimension)) {
+      throw runner::UsageError(
+          "a " + scene.dimension + " scene runs on one process, and this run was started on " +
+          std::to_string(ranks.ranks()) +
+          " ranks: run it without mpirun (only rz and 3d scenes run on several ranks)");
+    }
+    options.rank = ranks.rank();
+    options.ranks = ranks.ranks();
     options.output_dir = output_dir.empty() ? std::filesystem::path(scene_file).stem()
                                             : std::filesystem::path(output_dir);
     if (!restart.empty()) {
@@ -163,7 +181,7 @@ int main(int argc, char** argv) {
       }
       options.restart = restart;
     }
-    options.quiet = quiet;
+    options.quiet = quiet || !ranks.writes();  // (progress and notes from rank 0)
     options.overwrite = overwrite;
     options.dry_run = dry_run;
     options.scheme = scheme->name();
@@ -178,36 +196,41 @@ int main(int argc, char** argv) {
     options.restart_command = command;
     if (!dry_run) runner::prepare_output_dir(scene, options);
   } catch (const runner::SceneError& e) {
-    for (const runner::Issue& issue : e.issues()) std::cerr << issue.text() << "\n";
-    std::cerr << "hvsph-run: " << e.issues().size() << " problem"
-              << (e.issues().size() == 1 ? "" : "s") << " in " << scene_file
-              << "; nothing was run\n";
+    for (const runner::Issue& issue : e.issues()) errors << issue.text() << "\n";
+    errors << "hvsph-run: " << e.issues().size() << " problem"
+           << (e.issues().size() == 1 ? "" : "s") << " in " << scene_file << "; nothing was run\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "hvsph-run: " << e.what() << "\n";
+    errors << "hvsph-run: " << e.what() << "\n";
     return 2;
   }
 #ifdef _OPENMP
   if (threads > 0) omp_set_num_threads(threads);
 #endif
   if (runner::interrupted_by != 0) {
-    std::cerr << "hvsph-run: interrupted by " << runner::signal_name(runner::interrupted_by)
-              << " before the run started; nothing was written\n";
+    errors << "hvsph-run: interrupted by " << runner::signal_name(runner::interrupted_by)
+           << " before the run started; nothing was written\n";
     return 128 + runner::interrupted_by;
   }
   try {
-    if (!quiet) std::cerr << "hvsph-run: " << scene_file << " with " << scheme->type << "\n";
+    if (!options.quiet) {
+      std::cerr << "hvsph-run: " << scene_file << " with " << scheme->type
+                << (ranks.ranks() > 1 ? " on " + std::to_string(ranks.ranks()) + " ranks" : "")
+                << "\n";
+    }
     return scheme->run(scene, options);
   } catch (const runner::UsageError& e) {
-    std::cerr << "hvsph-run: " << e.what() << "\n";
+    errors << "hvsph-run: " << e.what() << "\n";
     return 2;
   } catch (const hvsph::SimulationFault& e) {
-    std::cerr << "hvsph-run: the run stopped: " << e.what() << "\n";
-    try {
-      if (!hvsph_examples::write_last_good<hvsph::Line>(e, options.output_dir, "hvsph-run") &&
-          !hvsph_examples::write_last_good<hvsph::Axisymmetric>(e, options.output_dir,
-                                                                "hvsph-run") &&
-          !hvsph_examples::write_last_good<hvsph::Space>(e, options.output_dir, "hvsph-run")) {
+    errors << "hvsph-run: the run stopped: " << e.what() << "\n";
+    const std::string file = hvsph_examples::last_good_name(ranks.rank(), ranks.ranks());
+    try {  // (each rank its own)
+      if (!hvsph_examples::write_last_good<hvsph::Line>(e, options.output_dir, "hvsph-run", file) &&
+          !hvsph_examples::write_last_good<hvsph::Axisymmetric>(e, options.output_dir, "hvsph-run",
+                                                                file) &&
+          !hvsph_examples::write_last_good<hvsph::Space>(e, options.output_dir, "hvsph-run",
+                                                         file)) {
         std::cerr << "hvsph-run: no last good state to write\n";
       }
     } catch (const std::exception& write_error) {

@@ -31,15 +31,16 @@ inline void catch_interrupts() {
   std::signal(SIGTERM, on_interrupt);
 }
 
-//! Throws Interrupted when a signal came since the last call. For the tests, the environment's
-//! HVSPH_RUN_INTERRUPT_AT_STEP=N raises SIGINT itself after step N (the same path as Ctrl-C).
-inline void stop_if_interrupted(std::size_t steps) {
+//! The signal that asked the run to stop, or 0, after step `steps`. For the tests, the
+//! environment's HVSPH_RUN_INTERRUPT_AT_STEP=N raises SIGINT itself after step N (the same path
+//! as Ctrl-C).
+inline int interrupt_signal(std::size_t steps) {
   static const long raise_at = [] {
     const char* text = std::getenv("HVSPH_RUN_INTERRUPT_AT_STEP");
     return text ? std::strtol(text, nullptr, 10) : -1L;
   }();
   if (raise_at >= 0 && steps == static_cast<std::size_t>(raise_at)) std::raise(SIGINT);
-  if (interrupted_by != 0) throw Interrupted{interrupted_by};
+  return interrupted_by;
 }
 
 //! `word` as one word of a POSIX shell's command line: as it is when it is plain, else in single

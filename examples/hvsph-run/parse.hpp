@@ -352,6 +352,10 @@ inline Scene parse_scene(const std::string& text, const std::filesystem::path& f
   r.only_keys(doc, "",
               {"description", "dimension", "kernel", "interaction", "solver", "materials", "bodies",
                "setup", "impact", "boundaries", "end_time", "output", "checkpoints"});
+  for (const char* key : {"dimension", "materials", "bodies", "setup", "impact"}) {
+    const auto it = doc.find(key);
+    s.identity.emplace_back(key, it == doc.end() ? std::string() : it->dump());
+  }
   if (const auto d = doc.find("description"); d != doc.end() && !d->is_string()) {
     r.fail("description", "must be a string, got " + d->dump());
   }

@@ -31,6 +31,7 @@
 #include <hvsph/solver.hpp>
 
 #include "../cli_text.hpp"
+#include "../program_ranks.hpp"
 #include "build.hpp"
 #include "interrupt.hpp"
 #include "parse.hpp"
@@ -54,7 +55,31 @@ struct RunOptions {
   //! The command line that continues the run from a checkpoint in output_dir, but for the
   //! checkpoint's name (printed when the run is interrupted).
   std::string restart_command;
+  //! The process's rank and the ranks of the run (under mpirun, in a build with HVSPH_MPI).
+  int rank = 0, ranks = 1;
+  //! Whether this process writes the run's shared outputs (summary, series, CSV, history).
+  bool writes() const { return rank == 0; }
 };
+
+//! Whether hvsph-run runs scenes of geometry D on several ranks: with HVSPH_MPI, RZ and 3D (the
+//! impacts that need them); 1D and 2D scenes run on one process.
+template <class D>
+inline constexpr bool runs_on_ranks = hvsph_examples::ProgramDomain::distributed &&
+                                      (std::is_same_v<D, hvsph::Axisymmetric> ||
+                                       std::is_same_v<D, hvsph::Space>);
+
+//! runs_on_ranks for a scene's dimension ("1d", "2d", "rz", "3d").
+inline bool dimension_runs_on_ranks(const std::string& dimension) {
+  return hvsph_examples::ProgramDomain::distributed && (dimension == "rz" || dimension == "3d");
+}
+
+//! The solver of a run: on the programs' MPI domain where runs_on_ranks (program_ranks.hpp; one
+//! rank gives the bits of one process), else on one process.
+template <class D, class I, class E>
+using RunSolver =
+    std::conditional_t<runs_on_ranks<D>,
+                       hvsph::Solver<D, hvsph::CubicBSpline, I, E, hvsph_examples::ProgramDomain>,
+                       hvsph::Solver<D, hvsph::CubicBSpline, I, E>>;
 
 //! A bad option or output directory found before the run starts: exit status 2.
 struct UsageError : std::runtime_error {
@@ -155,6 +180,35 @@ Json plate_impact_json(const Scene& s, const SlabImpact& impact, const SolverT& 
            "free face); the exact state: hvsph/analysis/hugoniot.hpp, planar_impact"}};
 }
 
+//! The identity of scene `s` that a checkpoint's runner state records (Scene::identity, and
+//! --coarsen, which changes the particles).
+inline Json scene_identity(const Scene& s) {
+  Json out = Json::object();
+  for (const auto& [key, text] : s.identity) out[key] = text.empty() ? Json() : Json::parse(text);
+  out["coarsen"] = s.coarsen;
+  return out;
+}
+
+//! Throws UsageError when the runner state `state` of a checkpoint was written by a scene other
+//! than `s` (one whose particles, materials or set-up differ). States written before the
+//! identity was recorded are taken as they are.
+inline void require_same_scene(const Json& state, const Scene& s) {
+  const auto written = state.find("scene_identity");
+  if (written == state.end()) return;
+  const Json mine = scene_identity(s);
+  for (const auto& [key, value] : mine.items()) {
+    if (written->contains(key) && (*written)[key] == value) continue;
+    std::string what = "\"" + key + "\" differs";
+    if (key == "coarsen") {
+      what = "it was written with --coarsen " + written->value(key, Json(1.0)).dump() +
+             ", this run has --coarsen " + value.dump();
+    }
+    throw UsageError("--restart: the checkpoint is of another scene: " + what +
+                     " (the checkpoint's scene file: " + state.value("scene", std::string("?")) +
+                     "; this run's: " + s.file.string() + ")");
+  }
+}
+
 //! Writes `doc` to `file` (indented), throwing std::runtime_error naming the file on failure.
 inline void write_json(const fs::path& file, const Json& doc) {
   std::ofstream out = hvsph::detail::open_output(file, "hvsph-run");
@@ -162,11 +216,11 @@ inline void write_json(const fs::path& file, const Json& doc) {
   hvsph::detail::close_output(out, file, "hvsph-run");
 }
 
-//! The CSV of the scene's fields, one particle a line in creation (id) order.
-template <class D, class SolverT>
-void write_csv(const fs::path& file, const SolverT& solver,
-               const std::vector<std::string>& fields) {
-  const hvsph::Particles<D>& p = solver.particles();
+//! The CSV of the scene's fields, one particle a line in creation (id) order: the particles `p`
+//! (every particle of the run) and their pressures.
+template <class D>
+void write_csv(const fs::path& file, const hvsph::Particles<D>& p,
+               const std::vector<double>& pressure, const std::vector<std::string>& fields) {
   std::vector<std::size_t> by_id(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
   std::ofstream out = hvsph::detail::open_output(file, "hvsph-run");
@@ -205,7 +259,7 @@ void write_csv(const fs::path& file, const SolverT& solver,
       } else if (f == "density") {
         out << p.rho[i];
       } else if (f == "pressure") {
-        out << solver.pressure(i);
+        out << pressure[i];
       } else if (f == "internal_energy") {
         out << p.e[i];
       } else if (f == "material") {
@@ -259,9 +313,10 @@ namespace detail {
 template <class D>
 class History {
  public:
-  //! restart_time: the checkpoint's scene time (-infinity for a fresh run, which keeps nothing).
-  History(fs::path file, double end_time, double restart_time)
-      : file_(std::move(file)), spacing_(end_time / 200.0) {
+  //! restart_time: the checkpoint's scene time (-infinity for a fresh run, which keeps nothing);
+  //! `writes`: whether this process writes the file (every rank samples: budgets are collective).
+  History(fs::path file, double end_time, double restart_time, bool writes)
+      : file_(std::move(file)), spacing_(end_time / 200.0), writes_(writes) {
     std::ifstream in(file_);
     std::string line;
     if (restart_time > -std::numeric_limits<double>::infinity() && in && std::getline(in, line)) {
@@ -296,6 +351,7 @@ class History {
   }
 
   void write() const {
+    if (!writes_) return;
     std::ofstream out = hvsph::detail::open_output(file_, "hvsph-run");
     out << "t,step,dt,mass";
     const char* names = D::dims == 1 ? "x" : (D::has_axis ? "zr" : (D::dims == 2 ? "zy" : "xyz"));
@@ -308,6 +364,7 @@ class History {
  private:
   fs::path file_;
   double spacing_;
+  bool writes_;
   double next_ = -std::numeric_limits<double>::infinity();
   std::size_t last_step_ = std::numeric_limits<std::size_t>::max();
   std::vector<std::string> rows_;
@@ -339,18 +396,23 @@ inline std::string steps_estimate(double dt, double time_left) {
 //! --dry-run: takes three steps of `solver` (on a copy the caller throws away) and prints the
 //! particles, the solver's memory, the time step, the steps to `end` at that step and the wall
 //! time they would take at the steps' pace, and the size of the `outputs` snapshots (one is
-//! written to the temporary directory and removed); returns 0.
+//! written to the temporary directory and removed); returns 0. On several ranks every rank takes
+//! the steps, the particles, memory and snapshot are summed over them, and rank 0 prints.
 template <class SolverT>
 int dry_run_estimate(SolverT& solver, double end, std::size_t outputs, bool vtu,
-                     const hvsph::VtuOptions& format) {
-  const std::size_t particles = solver.particles().size();
-  const std::size_t bytes = solver.memory_bytes();
+                     const hvsph::VtuOptions& format, const RunOptions& o) {
+  using hvsph_examples::summed_over_ranks;
+  const auto particles = static_cast<std::size_t>(
+      summed_over_ranks(solver, static_cast<double>(solver.particles().size())));
+  const auto bytes = static_cast<std::size_t>(
+      summed_over_ranks(solver, static_cast<double>(solver.memory_bytes())));
   std::size_t snapshot = 0;
-  if (vtu) {
+  if (vtu) {  // (each rank its own piece, as a run's snapshot)
     const fs::path file = fs::temp_directory_path() /
                           ("hvsph-run-dry-" + std::to_string(static_cast<long>(getpid())) + ".vtu");
     hvsph::write_vtu(file, solver.particles(), solver.pressures(solver.particles()), format);
-    snapshot = static_cast<std::size_t>(fs::file_size(file));
+    snapshot = static_cast<std::size_t>(
+        summed_over_ranks(solver, static_cast<double>(fs::file_size(file))));
     fs::remove(file);
   }
   constexpr int trial_steps = 3;
@@ -359,6 +421,7 @@ int dry_run_estimate(SolverT& solver, double end, std::size_t outputs, bool vtu,
   for (int k = 0; k < trial_steps; ++k) dt = solver.step().dt;
   const double per_step =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / trial_steps;
+  if (!o.writes()) return 0;
   const double steps = std::ceil(std::max(0.0, end - solver.time()) / dt);
   std::printf("dry run: %zu particles, %s in the solver\n", particles,
               detail::megabytes(bytes).c_str());
@@ -366,8 +429,9 @@ int dry_run_estimate(SolverT& solver, double end, std::size_t outputs, bool vtu,
       "dry run: dt %.3g after %d steps: about %.0f steps to the end if dt stayed so (it "
       "follows the flow: shocks shrink it, expansion grows it)\n",
       dt, trial_steps, steps);
-  std::printf("dry run: %.3g s a step on %d threads, so about %s of wall time\n", per_step,
-              hvsph::solver_threads(), duration_text(per_step * steps).c_str());
+  const std::string ranks = o.ranks > 1 ? " on each of " + std::to_string(o.ranks) + " ranks" : "";
+  std::printf("dry run: %.3g s a step on %d threads%s, so about %s of wall time\n", per_step,
+              hvsph::solver_threads(), ranks.c_str(), duration_text(per_step * steps).c_str());
   if (vtu) {
     std::printf("dry run: %zu snapshots of about %s each (%s in all)\n", outputs,
                 detail::megabytes(snapshot).c_str(), detail::megabytes(snapshot * outputs).c_str());
@@ -376,14 +440,20 @@ int dry_run_estimate(SolverT& solver, double end, std::size_t outputs, bool vtu,
   return 0;
 }
 
-//! Every file a run of `s` may write into `dir` (to refuse replacing a user's files).
-inline std::vector<fs::path> outputs_of(const Scene& s, const fs::path& dir) {
-  std::vector<fs::path> files{dir / "summary.json", dir / "snapshots.pvd", dir / "last_good.vtu"};
+//! Every file a run of `s` on `ranks` ranks may write into `dir` (to refuse replacing a user's
+//! files).
+inline std::vector<fs::path> outputs_of(const Scene& s, const fs::path& dir, int ranks) {
+  std::vector<fs::path> files{dir / "summary.json", dir / "snapshots.pvd"};
+  for (int r = 0; r < ranks; ++r) files.push_back(dir / hvsph_examples::last_good_name(r, ranks));
   if (s.setup && s.setup->type == "shock-tube") files.push_back(dir / "profile.csv");
   if (s.dimension == "1d") files.push_back(dir / "profile.png");
   for (std::size_t k = 0; k <= s.output_times.size(); ++k) {
-    files.push_back(dir / detail::numbered("snapshot", static_cast<int>(k), "vtu"));
-    files.push_back(dir / detail::numbered("snapshot", static_cast<int>(k), "csv"));
+    const int index = static_cast<int>(k);
+    for (const fs::path& f : hvsph_examples::snapshot_files(
+             dir / hvsph_examples::snapshot_name("snapshot", index, ranks), ranks)) {
+      files.push_back(f);
+    }
+    files.push_back(dir / detail::numbered("snapshot", index, "csv"));
   }
   for (std::size_t k = 0; k < s.checkpoint_times.size(); ++k) {
     files.push_back(dir / detail::numbered("checkpoint", static_cast<int>(k), "ckp"));
@@ -407,27 +477,39 @@ inline bool continues_in_place(const RunOptions& o) {
 }
 
 //! Creates the output directory, or throws UsageError when it holds a file the run would write
-//! and neither --overwrite is given nor the run continues there from its own checkpoint.
+//! and neither --overwrite is given nor the run continues there from its own checkpoint. On
+//! several ranks rank 0 looks and creates, and every rank throws what it found.
 inline void prepare_output_dir(const Scene& s, const RunOptions& o) {
   const fs::path& dir = o.output_dir;
-  if (fs::exists(dir) && !fs::is_directory(dir)) {
-    throw UsageError("--output-dir: '" + dir.string() + "' is not a directory");
-  }
-  if (!o.overwrite && !continues_in_place(o)) {
-    for (const fs::path& f : outputs_of(s, dir)) {
-      if (fs::exists(f)) {
-        throw UsageError("--output-dir: '" + f.string() +
-                         "' already exists (pass --overwrite to replace it)");
+  std::string problem;
+  if (o.writes()) {
+    if (fs::exists(dir) && !fs::is_directory(dir)) {
+      problem = "--output-dir: '" + dir.string() + "' is not a directory";
+    } else if (!o.overwrite && !continues_in_place(o)) {
+      for (const fs::path& f : outputs_of(s, dir, o.ranks)) {
+        if (fs::exists(f)) {
+          problem =
+              "--output-dir: '" + f.string() + "' already exists (pass --overwrite to replace it)";
+          break;
+        }
       }
     }
+    std::error_code error;
+    if (problem.empty() && !fs::create_directories(dir, error) && error) {
+      problem = "--output-dir: cannot create '" + dir.string() + "': " + error.message();
+    }
   }
-  fs::create_directories(dir);
+  problem = hvsph_examples::ProgramRanks::from_first(problem);
+  if (!problem.empty()) throw UsageError(problem);
 }
 
-//! Runs scene `s` with Solver<D, CubicBSpline, I, E>; returns the exit status (0: done).
+//! Runs scene `s` with Solver<D, CubicBSpline, I, E> (RunSolver: on several ranks under mpirun
+//! where runs_on_ranks); returns the exit status (0: done). On several ranks every rank runs it;
+//! rank 0 writes the shared outputs (o.writes()).
 template <class D, class I, class E>
 int run_scene(const Scene& s, const RunOptions& o) {
-  using SolverT = hvsph::Solver<D, hvsph::CubicBSpline, I, E>;
+  using SolverT = RunSolver<D, I, E>;
+  using hvsph_examples::gathered_if_split;
   const fs::path& dir = o.output_dir;
   const bool impact = s.impact.has_value();
   const std::vector<E> materials = make_materials<E>(s);
@@ -483,6 +565,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
         throw UsageError("--restart: the checkpoint was written by scheme " + written +
                          ", this scene runs " + o.scheme);
       }
+      detail::require_same_scene(state, s);
       restart_time = state.at("time").get<double>();
       for (const Json& p : state.at("samples")) {
         hvsph::CloudPoints c;
@@ -507,8 +590,14 @@ int run_scene(const Scene& s, const RunOptions& o) {
       throw UsageError(std::string("--restart: ") + e.what());
     }
     initial = checkpoint.state.initial_budget;
-    solver.emplace(hvsph::restore_solver<SolverT>(std::move(checkpoint), materials, interaction));
-    particles = solver->particles().size();
+    particles = checkpoint.particles.size();
+    if constexpr (SolverT::distributed) {  // each rank keeps its share
+      solver.emplace(hvsph::restore_solver<SolverT>(
+          std::move(checkpoint), materials, interaction, typename SolverT::EffectList{},
+          typename SolverT::UserBoundaries{}, typename SolverT::Domain()));
+    } else {
+      solver.emplace(hvsph::restore_solver<SolverT>(std::move(checkpoint), materials, interaction));
+    }
     // the runner state must be the checkpoint's own (not one of another time beside it)
     const double written_at = solver->time() - origin;
     if (std::abs(written_at - restart_time) > 1e-9 * std::max(1.0, std::abs(restart_time))) {
@@ -517,51 +606,73 @@ int run_scene(const Scene& s, const RunOptions& o) {
                        ", the checkpoint of t = " + hvsph::detail::to_text(written_at));
     }
   } else {
-    solver.emplace(build_particles<D>(s), materials, interaction, settings_of(s));
+    hvsph::Particles<D> built = build_particles<D>(s);  // (on every rank: each keeps its share)
+    particles = built.size();
+    if constexpr (SolverT::distributed) {
+      solver.emplace(std::move(built), materials, interaction, settings_of(s),
+                     typename SolverT::EffectList{}, typename SolverT::UserBoundaries{},
+                     typename SolverT::Domain());
+    } else {
+      solver.emplace(std::move(built), materials, interaction, settings_of(s));
+    }
     initial = solver->budget();
-    particles = solver->particles().size();
   }
 
   const double solver_end = origin + s.end_time;  // the solver's time at the scene's end
   const std::size_t outputs = (o.restart ? 0 : 1) + s.output_times.size();
   if (o.dry_run) {
-    return dry_run_estimate(*solver, solver_end, outputs, s.vtu, {.binary = s.vtu_binary});
+    return dry_run_estimate(*solver, solver_end, outputs, s.vtu, {.binary = s.vtu_binary}, o);
   }
+  const auto memory = static_cast<std::size_t>(
+      hvsph_examples::summed_over_ranks(*solver, static_cast<double>(solver->memory_bytes())));
   if (!o.quiet) {
-    std::fprintf(stderr, "hvsph-run: %zu particles, %s in the solver\n", particles,
-                 detail::megabytes(solver->memory_bytes()).c_str());
+    std::fprintf(stderr, "hvsph-run: %zu particles, %s in the solver%s\n", particles,
+                 detail::megabytes(memory).c_str(), o.ranks > 1 ? " (every rank's)" : "");
   }
 
   // The stops: outputs, checkpoints, samples, in scene time.
   const std::vector<double> stops =
       detail::merged({&s.output_times, &s.checkpoint_times, &sample_times});
-  hvsph::PvdSeries series(dir / "snapshots.pvd");
-  std::vector<double> pressure;
+  std::optional<hvsph::PvdSeries> series;  // (rank 0's)
+  if (o.writes()) series.emplace(dir / "snapshots.pvd");
   const auto write_output = [&](int k, double t) {
-    const hvsph::Particles<D>& p = solver->particles();
     if (s.vtu) {
-      pressure = solver->pressures(p);
-      const fs::path file = dir / detail::numbered("snapshot", k, "vtu");
+      const fs::path file = dir / hvsph_examples::snapshot_name("snapshot", k, o.ranks);
       // the store itself: a policy's declared fields (a solid's stress) go into the file too
-      hvsph::write_vtu(file, solver->particles(), pressure, {.binary = s.vtu_binary, .time = t});
-      series.add(t, file);
+      hvsph_examples::write_snapshot(*solver, file, {.binary = s.vtu_binary, .time = t});
+      if (series) series->add(t, file);
     }
-    if (s.csv)
-      detail::write_csv<D>(dir / detail::numbered("snapshot", k, "csv"), *solver, s.fields);
+    if (s.csv) {
+      const auto gathered = gathered_if_split(*solver);
+      const auto& p = gathered ? *gathered : solver->particles();
+      if (o.writes()) {
+        detail::write_csv<D>(dir / detail::numbered("snapshot", k, "csv"), p, solver->pressures(p),
+                             s.fields);
+      }
+    }
   };
-  // Outputs of an earlier run (restart): listed in the series where their files are in `dir`.
-  for (std::size_t k = 0; k < s.output_times.size() + 1 && o.restart; ++k) {
+  // Outputs of an earlier run (restart): listed in the series where their files are in `dir`
+  // (a .vtu, or the .pvtu of a run on several ranks).
+  for (std::size_t k = 0; k < s.output_times.size() + 1 && o.restart && series; ++k) {
     const double t = k == 0 ? 0.0 : s.output_times[k - 1];
-    const fs::path file = dir / detail::numbered("snapshot", static_cast<int>(k), "vtu");
-    if (t <= restart_time && s.vtu && fs::exists(file)) series.add(t, file);
+    for (const int ranks : {2, 1}) {
+      const fs::path file =
+          dir / hvsph_examples::snapshot_name("snapshot", static_cast<int>(k), ranks);
+      if (t <= restart_time && s.vtu && fs::exists(file)) {
+        series->add(t, file);
+        break;
+      }
+    }
   }
 
   // A checkpoint and the runner's state beside it (<file>.json): scheme, scene time, samples.
   const auto write_runner_checkpoint = [&](const fs::path& file, double t, bool replace) {
-    hvsph::write_checkpoint(file, *solver, replace);
+    hvsph_examples::write_run_checkpoint(file, *solver, replace);
+    if (!o.writes()) return;
     Json state{{"scheme", o.scheme},
                {"time", t},
                {"scene", fs::absolute(s.file).string()},
+               {"scene_identity", detail::scene_identity(s)},
                {"samples", Json::array()}};
     for (const hvsph::CloudPoints& c : samples) {
       state["samples"].push_back({{"time", c.time},
@@ -582,7 +693,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   Progress progress(o.quiet, std::max(restart_time, 0.0), s.end_time);
-  detail::History<D> history(dir / "history.csv", s.end_time, restart_time);
+  detail::History<D> history(dir / "history.csv", s.end_time, restart_time, o.writes());
   bool first_step = true;
   // latest.ckp: every checkpoint_every_steps steps or checkpoint_every_minutes of wall time,
   // written beside as latest.ckp.tmp and renamed over it (a crash mid-write keeps the last).
@@ -593,14 +704,17 @@ int run_scene(const Scene& s, const RunOptions& o) {
         s.checkpoint_every_steps > 0 &&
         sv.steps() - steps_at_latest >= static_cast<std::size_t>(s.checkpoint_every_steps);
     const auto now = std::chrono::steady_clock::now();
+    // (by the wall time of any rank: the ranks write it together)
     const bool by_wall = s.checkpoint_every_minutes > 0.0 &&
-                         std::chrono::duration<double>(now - wall_at_latest).count() >=
+                         hvsph_examples::largest_over_ranks(
+                             sv, std::chrono::duration<double>(now - wall_at_latest).count()) >=
                              60.0 * s.checkpoint_every_minutes;
     if (!by_steps && !by_wall) return;
     steps_at_latest = sv.steps();
     wall_at_latest = now;
     const fs::path temporary = dir / "latest.ckp.tmp";
     write_runner_checkpoint(temporary, sv.time() - origin, true);
+    if (!o.writes()) return;
     fs::rename(temporary, dir / "latest.ckp");
     fs::rename(detail::sidecar_of(temporary), detail::sidecar_of(dir / "latest.ckp"));
   };
@@ -611,7 +725,10 @@ int run_scene(const Scene& s, const RunOptions& o) {
     }
     progress.update(sv.time() - origin, sv.steps(), info.dt);
     history.sample(sv, sv.time() - origin);
-    stop_if_interrupted(sv.steps());
+    // a signal that reached any rank stops every rank after this step
+    const int signal = static_cast<int>(
+        hvsph_examples::largest_over_ranks(sv, static_cast<double>(interrupt_signal(sv.steps()))));
+    if (signal != 0) throw Interrupted{signal};
     keep_latest(sv);
   };
   // What every summary holds, an interrupted run's too.
@@ -628,6 +745,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
                  {"end_time", s.end_time},
                  {"time", solver->time() - origin},
                  {"particles", particles},
+                 {"ranks", o.ranks},
                  {"steps", solver->steps()},
                  {"wall_time_s", wall},
                  {"restarted_from", o.restart ? Json(o.restart->string()) : Json(nullptr)},
@@ -646,8 +764,11 @@ int run_scene(const Scene& s, const RunOptions& o) {
       if (t <= restart_time) continue;
       solver->run_until(origin + t, on_step);
       if (std::find(sample_times.begin(), sample_times.end(), t) != sample_times.end()) {
-        samples.push_back(hvsph::cloud_points(solver->particles(), t, plate_rear,
-                                              projectile_material, definition));
+        const auto gathered = gathered_if_split(*solver);  // (every particle, on rank 0)
+        if (o.writes()) {
+          samples.push_back(hvsph::cloud_points(gathered ? *gathered : solver->particles(), t,
+                                                plate_rear, projectile_material, definition));
+        }
       }
       if (const int k = detail::index_of(s.output_times, t); k >= 0) {
         write_output(k + 1, t);
@@ -671,14 +792,16 @@ int run_scene(const Scene& s, const RunOptions& o) {
     history.write();
     Json summary = summary_of_run(wall_time());
     const hvsph::FaultDetails& where = fault.details();
-    summary["failed"] = {{"message", fault.what()},
-                         {"step", where.step},
-                         {"time", where.time - origin},
-                         {"particle_id", where.particle},
-                         {"field", where.field},
-                         {"value", detail::number_json(where.value)},
-                         {"last_good_state", (dir / "last_good.vtu").string()}};
-    detail::write_json(dir / "summary.json", summary);
+    summary["failed"] = {
+        {"message", fault.what()},
+        {"step", where.step},
+        {"time", where.time - origin},
+        {"particle_id", where.particle},
+        {"field", where.field},
+        {"value", detail::number_json(where.value)},
+        {"last_good_state",
+         (dir / (o.ranks > 1 ? "last_good_<rank>.vtu" : "last_good.vtu")).string()}};
+    if (o.writes()) detail::write_json(dir / "summary.json", summary);
     throw;
   } catch (const Interrupted& stop) {
     // The step is whole: keep it as a checkpoint (outputs_of lists it, so it replaces only a
@@ -690,6 +813,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
     write_runner_checkpoint(file, t, true);
     const std::string command = o.restart_command + " --restart " + shell_word(file.string());
     Json summary = summary_of_run(wall_time());
+    if (!o.writes()) return 128 + stop.signal;
     summary["interrupted"] = {{"signal", signal_name(stop.signal)},
                               {"checkpoint", file.string()},
                               {"restart_command", command}};
@@ -697,7 +821,9 @@ int run_scene(const Scene& s, const RunOptions& o) {
     std::cerr << "hvsph-run: interrupted by " << signal_name(stop.signal)
               << " at t = " << hvsph::detail::to_text(t) << " (step " << solver->steps()
               << "); wrote " << file.string() << " and " << (dir / "summary.json").string()
-              << "\nhvsph-run: continue with: " << command << "\n";
+              << "\nhvsph-run: continue with"
+              << (o.ranks > 1 ? " (under mpirun as before, or on any number of ranks)" : "") << ": "
+              << command << "\n";
     return 128 + stop.signal;
   }
   history.write();
@@ -706,6 +832,9 @@ int run_scene(const Scene& s, const RunOptions& o) {
 
   // The summary.
   Json summary = summary_of_run(wall);
+  const auto gathered = gathered_if_split(*solver);  // (every particle, on rank 0)
+  if (!o.writes()) return 0;
+  const auto& all = gathered ? *gathered : solver->particles();
   if (impact) {
     const hvsph::CloudVelocities v = hvsph::cloud_velocities(samples);
     summary["impact"] = {
@@ -759,7 +888,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
   }
   if (s.setup && s.setup->type == "sedov") {
     const hvsph::SedovBlast b = sedov_of(s);
-    const hvsph::SedovMeasurement m = hvsph::measure_sedov(b, solver->particles());
+    const hvsph::SedovMeasurement m = hvsph::measure_sedov(b, all);
     summary["sedov"] = detail::shock_radius_json(m.shock_radius, b.shock_radius());
     summary["sedov"].update(
         {{"peak_density", detail::number_json(m.peak_density)},
@@ -773,7 +902,7 @@ int run_scene(const Scene& s, const RunOptions& o) {
   if (s.setup && s.setup->type == "noh") {
     const hvsph::NohImplosion n = noh_of(s);
     const int d = s.dimension == "1d" ? 1 : (s.dimension == "rz" ? 2 : 3);
-    const hvsph::NohMeasurement m = hvsph::measure_noh(n, solver->particles());
+    const hvsph::NohMeasurement m = hvsph::measure_noh(n, all);
     summary["noh"] = detail::shock_radius_json(m.shock_radius, n.shock_radius());
     summary["noh"].update(
         {{"post_shock_density", detail::number_json(m.post_shock_density)},

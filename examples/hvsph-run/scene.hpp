@@ -142,6 +142,9 @@ struct Scene {
   //! latest.ckp, replaced every so many steps or minutes of wall time (0: not)
   int checkpoint_every_steps = 0;
   double checkpoint_every_minutes = 0.0;
+  //! What makes the scene the scene a checkpoint belongs to: the file's "dimension",
+  //! "materials", "bodies", "setup" and "impact" as compact JSON ("" where absent), by key.
+  std::vector<std::pair<std::string, std::string>> identity;
 
   //! The EOS kind all materials share.
   const std::string& eos() const { return materials.front().eos; }

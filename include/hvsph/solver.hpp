@@ -97,7 +97,8 @@ class Solver {
   //! write_distributed_checkpoint or a one-process run wrote; the same on every rank): each rank
   //! keeps its share of the particles and of a saved evaluation, at any rank count. In the
   //! reproducible mode the next steps are bit for bit those of the run that was saved, whatever
-  //! the rank counts of either. Throws as the restoring constructor above.
+  //! the rank counts of either; on one rank, a checkpoint that one process or one rank wrote
+  //! continues as one process would. Throws as the restoring constructor above.
   Solver(ParticleStore particles, std::vector<E> materials, I interaction, SolverSettings settings,
          SolverState<D> state, EffectList effects, UserBoundaries boundaries,
          Domain domain) requires(distributed)
@@ -119,8 +120,10 @@ class Solver {
       } else {
         domain_.distribute(particles_);
       }
-      state.next_order.resize(particles_.size());  // the memory order the share arrived in
-      std::iota(state.next_order.begin(), state.next_order.end(), 0u);
+      if (domain_.ranks() > 1) {  // the memory order the share arrived in
+        state.next_order.resize(particles_.size());
+        std::iota(state.next_order.begin(), state.next_order.end(), 0u);
+      }  // (one rank keeps every particle in the file's order, and the order saved with it)
       restore(std::move(state));
     }
   }

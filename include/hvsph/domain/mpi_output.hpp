@@ -40,14 +40,18 @@ void write_distributed_vtu(const S& solver, const std::filesystem::path& pvtu_fi
 
 //! Writes the state of `solver` (a Solver on an MpiDomain) to one checkpoint `file`, the format
 //! of write_checkpoint: every rank's particles and saved evaluation gathered on rank 0 in the
-//! order of ids, which writes it. Read back with read_checkpoint and restore_solver (effects,
-//! boundaries and an MpiDomain given), it restarts at any rank count, and in one process. A
-//! collective call; throws std::runtime_error on every rank if `file` exists and `overwrite` is
-//! false, or if rank 0 cannot write it.
+//! order of ids, which writes it (on one rank: write_checkpoint's file). Read back with
+//! read_checkpoint and restore_solver (effects, boundaries and an MpiDomain given), it restarts at
+//! any rank count, and in one process. A collective call; throws std::runtime_error on every rank
+//! if `file` exists and `overwrite` is false, or if rank 0 cannot write it.
 template <class S>
 void write_distributed_checkpoint(const std::filesystem::path& file, const S& solver,
                                   bool overwrite = false) {
   const auto& domain = solver.domain();
+  if (domain.ranks() == 1) {  // write_checkpoint's file: its memory order continues as it was
+    write_checkpoint(file, solver, overwrite);
+    return;
+  }
   auto particles = solver.particles();
   auto state = solver.state();
   if (state.has_rates()) {
