@@ -24,7 +24,8 @@
 #           (-DTOLERANCE=<fraction>), each snapshot a .pvtu of 2 pieces listed in the .pvd, the CSV
 #           of every particle; the 2-rank checkpoint continued on one process to the same
 #           velocities within TOLERANCE; a run on 2 ranks interrupted halfway (exit 130 on every
-#           rank, interrupted.ckp); a 1d scene -DSCENE_1D=<file> refused on 2 ranks.
+#           rank, interrupted.ckp); a solid with strength -DSCENE_STRENGTH=<file> on one process
+#           and on 2 ranks within TOLERANCE; a 1d scene -DSCENE_1D=<file> refused on 2 ranks.
 # setup:    the scene (ARGS) runs with the compiled scheme -DSCHEME=<name>; the summary has
 #           -DKEY=<sedov|noh|plate_impact|impact> (sedov, noh: with a measured shock radius), its
 #           -DERROR_KEY=<relative error> within -DTOLERANCE=<fraction> where given, the mass
@@ -169,6 +170,17 @@ if(MODE STREQUAL "mpi")
   if(NOT isteps EQUAL half)
     message(FATAL_ERROR "interrupted on 2 ranks at step ${isteps}, not ${half}\n${shown}")
   endif()
+  # a solid with strength (-DSCENE_STRENGTH, its deviator a declared field that moves with the
+  # particles and its halo two reaches deep) on one process and on 2 ranks
+  file(REMOVE_RECURSE "${DIR}-strength" "${DIR}-strength-2")
+  run_program("${SCENE_STRENGTH}" --quiet --output-dir "${DIR}-strength")
+  file(READ "${DIR}-strength/summary.json" strength_one)
+  on_ranks("${SCENE_STRENGTH}" --quiet --output-dir "${DIR}-strength-2")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the solid with strength failed on 2 ranks\n${shown}")
+  endif()
+  file(READ "${DIR}-strength-2/summary.json" strength_two)
+  expect_close("strength, one process and 2 ranks" "${strength_one}" "${strength_two}")
   # a 1d scene on 2 ranks: refused before any work
   on_ranks("${SCENE_1D}" --quiet --output-dir "${DIR}-1d")
   expect_refused("a 1d scene runs on one process, and this run was started on 2 ranks")
