@@ -485,6 +485,9 @@ TEST_CASE("spall that stays: a failed particle carries no tension and no shear, 
   }
   CHECK(solver.pressure(failed) == 0.0);
   CHECK(solver.pressure(intact) < 0.0);
+  // the pressures of the whole store (what the snapshots of a distributed run write) say so too
+  const std::vector<double> pressures = solver.pressures(solver.particles());
+  for (std::size_t i = 0; i < p.size(); ++i) CHECK(pressures[i] == solver.pressure(i));
 }
 
 TEST_CASE("the fragment table links intact neighbours and leaves failed particles alone") {

@@ -196,6 +196,21 @@ class Solver {
     }
     return out;
   }
+  //! The same of a store of this solver's kind (its particles, or every rank's gathered): with
+  //! each particle's damage where the materials can fail, as pressure(i) gives it (a failed
+  //! particle carries no tension).
+  std::vector<double> pressures(const ParticleStore& p) const
+      requires(!std::is_same_v<ParticleStore, Particles<D>>) {
+    std::vector<double> out(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if constexpr (Evaluator::has_failure) {
+        out[i] = materials_.at(p.material[i]).state_of(p, i).pressure;
+      } else {
+        out[i] = materials_.at(p.material[i]).state(p.rho[i], p.e[i]).pressure;
+      }
+    }
+    return out;
+  }
 
   //! Totals now (the effects' energy included) and at construction.
   Budget<D> budget() const {
