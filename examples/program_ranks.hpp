@@ -50,6 +50,13 @@ class ProgramRanks {
   int ranks() const { return ranks_; }
   //! Whether this process writes the run's shared outputs (summary, pictures, the series).
   bool writes() const { return rank_ == 0; }
+  //! Before MPI starts: whether this process is the launcher's first (or started alone).
+  static bool launched_first() {
+    for (const char* rank : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}) {
+      if (const char* value = std::getenv(rank)) return std::string(value) == "0";
+    }
+    return true;
+  }
   //! `text` of rank 0 on every rank (an error found by rank 0 alone, say).
   static std::string from_first(std::string text) {
     int rank = 0, size = static_cast<int>(text.size());
@@ -72,6 +79,7 @@ class ProgramRanks {
   int rank() const { return 0; }
   int ranks() const { return 1; }
   bool writes() const { return true; }
+  static bool launched_first() { return true; }
   static std::string from_first(std::string text) { return text; }
 };
 #endif

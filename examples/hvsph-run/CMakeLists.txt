@@ -308,7 +308,7 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
   # With HVSPH_MPI: the restart scene on one process and on 2 ranks (its velocities within
   # round-off: the fastest mode sums in another order on 2 ranks), its 2-rank checkpoint
   # continued on one process, interrupted on 2 ranks, a solid with strength on 2 ranks against one
-  # process, and a 1d scene refused on 2 ranks.
+  # process, the gas sphere's fault on 2 ranks, and a 1d scene refused on 2 ranks.
   if(HVSPH_MPI AND HVSPH_PYTHON3)
     add_test(NAME hvsph_run_cli_mpi
       COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hvsph_run> -DMODE=mpi
@@ -316,6 +316,7 @@ if(HVSPH_BUILD_TESTS AND TARGET hvsph_run)
         -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/test-scenes/restart.json
         -DSCENE_1D=${hvsph_scenes}/shock-tube-seed.json
         -DSCENE_STRENGTH=${CMAKE_CURRENT_SOURCE_DIR}/test-scenes/strength-rz.json
+        -DSCENE_FAULT=${hvsph_scenes}/gas-sphere-vacuum.json
         -DDIR=${hvsph_run_out}/mpi -P ${hvsph_run_check})
     set_tests_properties(hvsph_run_cli_mpi PROPERTIES LABELS "cli;mpi" TIMEOUT 300
       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

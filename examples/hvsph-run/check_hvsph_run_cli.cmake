@@ -25,7 +25,9 @@
 #           of every particle; the 2-rank checkpoint continued on one process to the same
 #           velocities within TOLERANCE; a run on 2 ranks interrupted halfway (exit 130 on every
 #           rank, interrupted.ckp); a solid with strength -DSCENE_STRENGTH=<file> on one process
-#           and on 2 ranks within TOLERANCE; a 1d scene -DSCENE_1D=<file> refused on 2 ranks.
+#           and on 2 ranks within TOLERANCE; a run that blows up, -DSCENE_FAULT=<file>, on 2 ranks
+#           (each rank's last good state, the summary's `failed`); a 1d scene -DSCENE_1D=<file>
+#           refused on 2 ranks.
 # setup:    the scene (ARGS) runs with the compiled scheme -DSCHEME=<name>; the summary has
 #           -DKEY=<sedov|noh|plate_impact|impact> (sedov, noh: with a measured shock radius), its
 #           -DERROR_KEY=<relative error> within -DTOLERANCE=<fraction> where given, the mass
@@ -181,6 +183,20 @@ if(MODE STREQUAL "mpi")
   endif()
   file(READ "${DIR}-strength-2/summary.json" strength_two)
   expect_close("strength, one process and 2 ranks" "${strength_one}" "${strength_two}")
+  # a run that blows up on 2 ranks (-DSCENE_FAULT): every rank stops, each writes its last good
+  # state, and rank 0's summary says where
+  file(REMOVE_RECURSE "${DIR}-fault")
+  on_ranks("${SCENE_FAULT}" --quiet --output-dir "${DIR}-fault")
+  foreach(f last_good_0.vtu last_good_1.vtu summary.json)
+    if(rc EQUAL 0 OR NOT EXISTS "${DIR}-fault/${f}")
+      message(FATAL_ERROR "the faulting run on 2 ranks: expected a failure and ${f}\n${shown}")
+    endif()
+  endforeach()
+  file(READ "${DIR}-fault/summary.json" fault_summary)
+  string(JSON fault_step ERROR_VARIABLE no_failed GET "${fault_summary}" failed step)
+  if(no_failed OR NOT err MATCHES "particle id [0-9]+")
+    message(FATAL_ERROR "the faulting run's summary or message lacks the step or particle\n${shown}")
+  endif()
   # a 1d scene on 2 ranks: refused before any work
   on_ranks("${SCENE_1D}" --quiet --output-dir "${DIR}-1d")
   expect_refused("a 1d scene runs on one process, and this run was started on 2 ranks")

@@ -84,10 +84,10 @@ void list_schemes() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const hvsph_examples::ProgramRanks ranks(argc, argv);
   runner::catch_interrupts();  // from the start: a Ctrl-C while the scene is checked is no crash
-  // (every rank finds the same problems of the scene and options; rank 0 prints them)
-  std::ostream& errors = ranks.writes() ? std::cerr : hvsph_examples::no_output();
+  // --help, --version, --list-schemes and a bad command line are answered before MPI starts (its
+  // start may print, and takes time); under mpirun the first rank answers
+  const bool first_rank = hvsph_examples::ProgramRanks::launched_first();
   CLI::App app{"hvsph-run: runs an hvsph scene file (docs/scene-files.md)"};
   app.set_version_flag("--version", std::string("hvsph-run (hvsph ") + hvsph::version_string + ")");
   std::string scene_file;
@@ -117,15 +117,19 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e, ranks.writes() ? std::cout : hvsph_examples::no_output(), errors) == 0 ? 0
-                                                                                              : 2;
+    std::ostream& out = first_rank ? std::cout : hvsph_examples::no_output();
+    return app.exit(e, out, first_rank ? std::cerr : hvsph_examples::no_output()) == 0 ? 0 : 2;
   }
   if (list) {
-    if (!ranks.writes()) return 0;
+    if (!first_rank) return 0;
     list_schemes();
     return 0;
   }
   const auto given = [&](const char* name) { return app.count(name) > 0; };
+  const hvsph_examples::ProgramRanks ranks(argc, argv);
+  runner::catch_interrupts();  // (again: after MPI's start)
+  // (every rank finds the same problems of the scene and options; rank 0 prints them)
+  std::ostream& errors = ranks.writes() ? std::cerr : hvsph_examples::no_output();
 
   runner::RunOptions options;
   const runner::Scheme* scheme = nullptr;
