@@ -27,6 +27,7 @@
 #include <bit>
 #include <filesystem>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <cstdlib>
 #include <random>
@@ -194,10 +195,15 @@ TEST_CASE("the fastest mode: one process's bits on 1 rank, its results to round-
     REQUIRE(o.particles.size() == scene.size());
     if (ranks == 1) {
       CHECK(first_difference(o.particles, one_process) == scene.size());
+      CHECK(o.mass == alone.budget().mass);
     } else {
       const double off = largest_difference(o.particles, one_process);
       CHECK(off < 1e-9);
       MESSAGE(ranks << " ranks: within " << off << " of one process");
+      // the budget of each rank's totals, added in rank order: one process's to round-off, within
+      // the bound of a sum of n terms in another order, n ε (Higham 2002, §4.2)
+      CHECK(std::abs(o.mass / alone.budget().mass - 1.0) <
+            static_cast<double>(scene.size()) * std::numeric_limits<double>::epsilon());
     }
   }
 }

@@ -302,17 +302,30 @@ class MpiDomain {
     return value;
   }
 
-  //! The totals of every rank's particles, summed in the order of their ids: the same bits at any
-  //! rank count. `effects_energy` is summed over the ranks in rank order. (The fastest mode on one
-  //! rank sums as one process does, in memory order: its bits.)
+  //! The totals of every rank's particles. Reproducible: summed in the order of their ids, the
+  //! same bits at any rank count (every rank gathers every particle's totals: memory of the
+  //! particles on each rank, while a call lasts). Fastest: each rank's own totals, added in rank
+  //! order (memory of the ranks; on one rank the bits of one process, summed in memory order).
+  //! `effects_energy` is summed over the ranks in rank order.
   template <class P>
   auto budget(const P& p, double effects_energy) const {
     if constexpr (!reproducible) {
-      if (ranks_ == 1) {
-        auto b = budget_of(p);
-        b.effects = effects_energy;
-        return b;
+      auto b = budget_of(p);
+      b.effects = effects_energy;
+      if (ranks_ == 1) return b;
+      constexpr int dims = static_cast<int>(P::Vector::RowsAtCompileTime);
+      std::vector<double> mine{b.mass, b.kinetic, b.internal, b.effects};
+      for (int d = 0; d < dims; ++d) mine.push_back(b.momentum[d]);
+      const std::vector<double> all = all_gathered(mine);
+      decltype(b) total;
+      for (std::size_t at = 0; at < all.size(); at += mine.size()) {  // (in rank order)
+        total.mass += all[at];
+        total.kinetic += all[at + 1];
+        total.internal += all[at + 2];
+        total.effects += all[at + 3];
+        for (int d = 0; d < dims; ++d) total.momentum[d] += all[at + 4 + d];
       }
+      return total;
     }
     using Vector = typename P::Vector;
     constexpr int dims = static_cast<int>(Vector::RowsAtCompileTime);
