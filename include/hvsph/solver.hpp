@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <any>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -199,8 +200,10 @@ class Solver {
   //! The same of a store of this solver's kind (its particles, or every rank's gathered): with
   //! each particle's damage where the materials can fail, as pressure(i) gives it (a failed
   //! particle carries no tension).
-  std::vector<double> pressures(const ParticleStore& p) const
-      requires(!std::is_same_v<ParticleStore, Particles<D>>) {
+  //! (A template, which an explicit instantiation of the Solver does not compile: where the store
+  //! is Particles<D> the overload above is the one called.)
+  template <std::same_as<ParticleStore> Store>
+  std::vector<double> pressures(const Store& p) const {
     std::vector<double> out(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) {
       if constexpr (Evaluator::has_failure) {
