@@ -228,23 +228,14 @@ int run(const Options& o, const hvsph::DebrisCloudCase& c, const hvsph::DebrisCl
   const fs::path dir = o.output_dir;
   std::optional<hvsph::PvdSeries> series;
   if (ranks.writes()) series.emplace(dir / "snapshots.pvd");
-  std::vector<double> pressure;
   std::optional<hvsph::FragmentTable<D>> fragments;
   const hvsph::SideViewStyle picture_style = cloud_picture_style<D>(scene, o.picture_width);
   const auto on_snapshot = [&](const auto& solver, double t, int k) {
-    using Store = std::decay_t<decltype(solver.particles())>;
-    std::optional<Store> gathered;  // on several ranks: every rank's particles, on rank 0
     const std::string name = snapshot_name(k, ranks.ranks());
-    if (hvsph_examples::split_over_ranks(solver)) {
-      gathered = hvsph_examples::gathered_if_split(solver);
-      hvsph_examples::write_snapshot(solver, dir / name, {.time = t});
-    }
+    hvsph_examples::write_snapshot(solver, dir / name, {.time = t});
+    // on several ranks every rank's particles, on rank 0; else the solver's own
+    const auto gathered = hvsph_examples::gathered_if_split(solver);
     const auto& p = gathered ? *gathered : solver.particles();
-    if (!gathered) {
-      pressure.resize(p.size());
-      for (std::size_t i = 0; i < p.size(); ++i) pressure[i] = solver.pressure(i);
-      hvsph::write_vtu(dir / name, p, pressure, {.time = t});
-    }
     if (!ranks.writes()) return;
     if (k == snapshots && o.strength) fragments = hvsph::fragment_table(p, 1.5 * scene.spacing);
     series->add(t, dir / name);

@@ -114,16 +114,6 @@ inline std::string last_good_name(int rank, int ranks) {
   return ranks > 1 ? "last_good_" + std::to_string(rank) + ".vtu" : "last_good.vtu";
 }
 
-//! Whether `solver` has its particles split over several ranks.
-template <class S>
-bool split_over_ranks(const S& solver) {
-  if constexpr (S::distributed) {
-    return solver.domain().ranks() > 1;
-  } else {
-    return false;
-  }
-}
-
 //! Every rank's particles on rank 0, in id order, when `solver`'s are split over several ranks
 //! (a collective call; the other ranks get none); else nothing, and the caller uses the solver's
 //! own (in memory order, so that a measurement sums as one process does).
@@ -168,14 +158,11 @@ void write_run_checkpoint(const std::filesystem::path& file, const S& solver, bo
 //! The sum of `mine` over the ranks of `solver` (a collective call on a distributed solver).
 template <class S>
 double summed_over_ranks([[maybe_unused]] const S& solver, double mine) {
-#ifdef HVSPH_EXAMPLES_MPI
   if constexpr (S::distributed) {
-    double all = 0.0;
-    MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, solver.domain().communicator());
-    return all;
+    return solver.domain().sum_over_ranks(mine);
+  } else {
+    return mine;
   }
-#endif
-  return mine;
 }
 
 //! The largest of `mine` over the ranks of `solver` (a collective call on a distributed solver).

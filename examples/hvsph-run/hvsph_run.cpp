@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
                 "runs are unstable (the default is 0.3)\n";
     }
     scheme = &runner::scheme_for(scene);
-    if (ranks.ranks() > 1 && !runner::dimension_runs_on_ranks(scene.dimension)) {
+    if (ranks.ranks() > 1 && !scheme->on_ranks) {
       throw runner::UsageError(
           "a " + scene.dimension + " scene runs on one process, and this run was started on " +
           std::to_string(ranks.ranks()) +

@@ -38,6 +38,7 @@
 #include "profile.hpp"
 #include "progress.hpp"
 #include "scene.hpp"
+#include "schemes.hpp"
 
 namespace runner {
 
@@ -60,18 +61,6 @@ struct RunOptions {
   //! Whether this process writes the run's shared outputs (summary, series, CSV, history).
   bool writes() const { return rank == 0; }
 };
-
-//! Whether hvsph-run runs scenes of geometry D on several ranks: with HVSPH_MPI, RZ and 3D (the
-//! impacts that need them); 1D and 2D scenes run on one process.
-template <class D>
-inline constexpr bool runs_on_ranks = hvsph_examples::ProgramDomain::distributed &&
-                                      (std::is_same_v<D, hvsph::Axisymmetric> ||
-                                       std::is_same_v<D, hvsph::Space>);
-
-//! runs_on_ranks for a scene's dimension ("1d", "2d", "rz", "3d").
-inline bool dimension_runs_on_ranks(const std::string& dimension) {
-  return hvsph_examples::ProgramDomain::distributed && (dimension == "rz" || dimension == "3d");
-}
 
 //! The solver of a run: on the programs' MPI domain where runs_on_ranks (program_ranks.hpp; one
 //! rank gives the bits of one process), else on one process.

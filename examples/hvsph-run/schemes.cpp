@@ -8,9 +8,13 @@
 namespace runner {
 
 const std::vector<Scheme>& schemes() {
-#define HVSPH_RUNNER_ENTRY(D, I, E, dimension, eos)    \
-  Scheme{dimension, hvsph::interaction_name<I>(), eos, \
-         "Solver<" #D ", CubicBSpline, " #I ", " #E ">", &run_scene<D, I, E>},
+#define HVSPH_RUNNER_ENTRY(D, I, E, dimension, eos)      \
+  Scheme{dimension,                                      \
+         hvsph::interaction_name<I>(),                   \
+         eos,                                            \
+         "Solver<" #D ", CubicBSpline, " #I ", " #E ">", \
+         &run_scene<D, I, E>,                            \
+         runs_on_ranks<D>},
   static const std::vector<Scheme> table{
       HVSPH_RUNNER_SCHEMES_1D(HVSPH_RUNNER_ENTRY) HVSPH_RUNNER_SCHEMES_2D(HVSPH_RUNNER_ENTRY)
           HVSPH_RUNNER_SCHEMES_RZ(HVSPH_RUNNER_ENTRY) HVSPH_RUNNER_SCHEMES_3D(HVSPH_RUNNER_ENTRY)};

@@ -6,6 +6,7 @@
 // table (hvsph/interaction/named.hpp), as in every other program. Each entry is one Solver
 // instantiation, compiled in schemes_<dimension>.cpp.
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <hvsph/dimension/axisymmetric.hpp>
@@ -27,6 +28,16 @@ struct RunOptions;
 //! and Y (SteinbergGuinanParameters::perfectly_plastic: VonMises bit for bit), one type for both.
 using ElasticPlastic = hvsph::Solid<hvsph::MieGruneisen, hvsph::SteinbergGuinan>;
 
+//! Whether hvsph-run runs scenes of geometry D on several ranks: built with HVSPH_MPI, RZ and 3D
+//! (the impacts that need them; RunSolver, run.hpp); 1D and 2D scenes run on one process.
+template <class D>
+inline constexpr bool runs_on_ranks =
+#ifdef HVSPH_EXAMPLES_MPI
+    std::is_same_v<D, hvsph::Axisymmetric> || std::is_same_v<D, hvsph::Space>;
+#else
+    false;
+#endif
+
 //! The runner's entry point for one specialisation (run.hpp).
 template <class D, class I, class E>
 int run_scene(const Scene& s, const RunOptions& o);
@@ -38,6 +49,7 @@ struct Scheme {
   const char* eos;          //!< mie-gruneisen, mie-gruneisen+strength, ideal-gas
   const char* type;         //!< the C++ types, for --list-schemes
   int (*run)(const Scene&, const RunOptions&);
+  bool on_ranks;  //!< whether it runs on several ranks under mpirun (runs_on_ranks)
 
   std::string name() const { return std::string(dimension) + " " + interaction + " " + eos; }
 };

@@ -189,29 +189,15 @@ class Solver {
     return p;
   }
 
-  //! Pressure of every particle of `p` from the solver's materials (p.material indexes them).
-  std::vector<double> pressures(const Particles<D>& p) const {
+  //! Pressure of every particle of `p` from the solver's materials (p.material indexes them), as
+  //! pressure(i) gives it: of a store of this solver's kind (its particles, or every rank's
+  //! gathered) with each particle's damage where the materials can fail (a failed particle
+  //! carries no tension); of plain Particles<D> (a last good state) from ρ and e alone. (A
+  //! template, which an explicit instantiation of the Solver compiles only where it is called.)
+  template <std::derived_from<Particles<D>> P>
+  std::vector<double> pressures(const P& p) const {
     std::vector<double> out(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      out[i] = materials_.at(p.material[i]).state(p.rho[i], p.e[i]).pressure;
-    }
-    return out;
-  }
-  //! The same of a store of this solver's kind (its particles, or every rank's gathered): with
-  //! each particle's damage where the materials can fail, as pressure(i) gives it (a failed
-  //! particle carries no tension).
-  //! (A template, which an explicit instantiation of the Solver does not compile: where the store
-  //! is Particles<D> the overload above is the one called.)
-  template <std::same_as<ParticleStore> Store>
-  std::vector<double> pressures(const Store& p) const {
-    std::vector<double> out(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if constexpr (Evaluator::has_failure) {
-        out[i] = materials_.at(p.material[i]).state_of(p, i).pressure;
-      } else {
-        out[i] = materials_.at(p.material[i]).state(p.rho[i], p.e[i]).pressure;
-      }
-    }
+    for (std::size_t i = 0; i < p.size(); ++i) out[i] = state_in(p, i).pressure;
     return out;
   }
 
@@ -247,9 +233,9 @@ class Solver {
   //! Directed neighbour pairs (i, j) of the last rate evaluation.
   std::size_t pair_count() const { return evaluator_.pair_count(); }
   //! Pressure of particle i from its material's EOS.
-  double pressure(std::size_t i) const { return eos_state(i).pressure; }
+  double pressure(std::size_t i) const { return state_in(particles_, i).pressure; }
   //! Sound speed of particle i from its material's EOS.
-  double sound_speed(std::size_t i) const { return eos_state(i).sound_speed; }
+  double sound_speed(std::size_t i) const { return state_in(particles_, i).sound_speed; }
 
   //! The kernel-corrected ∇p and the symmetric part ½(∇v + ∇vᵀ) of the kernel-corrected ∇v
   //! ((∇v)_ab = ∂v_a/∂x_b; the strain rate, all that the reconstruction reads) of particle i, as
@@ -441,12 +427,15 @@ class Solver {
       }
     }
   }
-  EosState eos_state(std::size_t i) const {
-    const E& material = materials_[particles_.material[i]];
-    if constexpr (Evaluator::has_failure) {
-      return material.state_of(particles_, i);  // a failed particle carries no tension
+  //! The EOS state of particle i of `p`: with its damage where `p` is a store of this solver's
+  //! kind and the materials can fail (a failed particle carries no tension).
+  template <class P>
+  EosState state_in(const P& p, std::size_t i) const {
+    const E& material = materials_.at(p.material[i]);
+    if constexpr (Evaluator::has_failure && std::is_same_v<P, ParticleStore>) {
+      return material.state_of(p, i);
     } else {
-      return material.state(particles_.rho[i], particles_.e[i]);
+      return material.state(p.rho[i], p.e[i]);
     }
   }
   void count_step() {

@@ -54,7 +54,8 @@ enum class RankOrder { reproducible, fastest };
 //! the halo's partners from the allgathered boxes, a repartition's by NBX), on a duplicate of
 //! the communicator. Its ranks on a node share the node's cores (share_cores_among: OpenMP's
 //! default team, unless the user sets a count, takes max(1, cores / ranks there)). The time step
-//! is the smallest over the ranks; the budget is summed over every particle in the order of ids.
+//! is the smallest over the ranks; the budget is summed as budget() says (in the reproducible
+//! mode over every particle in the order of ids).
 //! The particles move between ranks (Zoltan's cuts made anew) at a step's start when the largest
 //! rank's neighbour pairs exceed imbalance_tolerance times the mean, checked every check_every
 //! steps; a saved evaluation (the leapfrog's) moves with them.
@@ -266,6 +267,12 @@ class MpiDomain {
   double max_over_ranks(double value) const {
     double out = value;
     MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    return out;
+  }
+  //! The sum of `value` over the ranks (a collective call; MPI's order of the additions).
+  double sum_over_ranks(double value) const {
+    double out = value;
+    MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_SUM, comm_);
     return out;
   }
 

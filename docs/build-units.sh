@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The whole release preset from a fresh build folder with `-j2` (docs/performance.md, "Build
+# times"): the wall and CPU time, and each part's compile time, every translation unit timed by
+# a compiler launcher (a wrapper that logs its compiler's start and end). Prints the figures.
+# Run from the repository root: bash docs/build-units.sh   (about 9 minutes on 2 cores)
+set -euo pipefail
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+cat > "$out/launch" <<'LAUNCH'
+#!/usr/bin/env bash
+start=$(date +%s.%N)
+"$@" && rc=0 || rc=$?
+source=""
+for a in "$@"; do case "$a" in *.cpp) source="$a" ;; esac; done
+echo "$start $(date +%s.%N) $source" >> "$HVSPH_UNIT_LOG"
+exit $rc
+LAUNCH
+chmod +x "$out/launch"
+export HVSPH_UNIT_LOG="$out/units.log"
+cmake --preset release -B "$out/build" -DCMAKE_CXX_COMPILER_LAUNCHER="$out/launch" > /dev/null
+/usr/bin/time -f "%e %U %S" -o "$out/time" cmake --build "$out/build" -j2 > /dev/null
+read -r wall user sys < "$out/time"
+python3 - "$out/units.log" "$wall" "$user" "$sys" "$PWD" <<'PY'
+import sys
+log, wall, user, system, root = sys.argv[1], *map(float, sys.argv[2:5]), sys.argv[5]
+parts = {}
+units = 0
+for line in open(log):
+    start, end, source = line.split()
+    source = source.removeprefix(root + "/")
+    top, _, rest = source.partition("/")
+    sub = rest.split("/")[0] if "/" in rest else ""
+    part = source if source == "examples/debris_cloud.cpp" else (top + "/" + sub if sub else top)
+    seconds, count = parts.get(part, (0.0, 0))
+    parts[part] = (seconds + float(end) - float(start), count + 1)
+    units += 1
+print(f"{units} translation units, {wall:.0f} s wall, {user + system:.0f} CPU-s (user + sys)")
+for part, (seconds, count) in sorted(parts.items(), key=lambda kv: -kv[1][0]):
+    print(f"  {part}: {count} units, {seconds:.0f} s")
+PY
