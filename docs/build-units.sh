@@ -2,7 +2,8 @@
 # The whole release preset from a fresh build folder with `-j2` (docs/performance.md, "Build
 # times"): the wall and CPU time, and each part's compile time, every translation unit timed by
 # a compiler launcher (a wrapper that logs its compiler's start and end). Prints the figures.
-# Run from the repository root: bash docs/build-units.sh   (about 9 minutes on 2 cores)
+# Run from the repository root: bash docs/build-units.sh [--units]   (about 9 minutes on 2 cores;
+# --units lists every unit's time too)
 set -euo pipefail
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -11,7 +12,7 @@ cat > "$out/launch" <<'LAUNCH'
 start=$(date +%s.%N)
 "$@" && rc=0 || rc=$?
 source=""
-for a in "$@"; do case "$a" in *.cpp) source="$a" ;; esac; done
+for a in "$@"; do case "$a" in *.cpp | *.cxx) source="$a" ;; esac; done
 echo "$start $(date +%s.%N) $source" >> "$HVSPH_UNIT_LOG"
 exit $rc
 LAUNCH
@@ -20,21 +21,32 @@ export HVSPH_UNIT_LOG="$out/units.log"
 cmake --preset release -B "$out/build" -DCMAKE_CXX_COMPILER_LAUNCHER="$out/launch" > /dev/null
 /usr/bin/time -f "%e %U %S" -o "$out/time" cmake --build "$out/build" -j2 > /dev/null
 read -r wall user sys < "$out/time"
-python3 - "$out/units.log" "$wall" "$user" "$sys" "$PWD" <<'PY'
+python3 - "$out/units.log" "$wall" "$user" "$sys" "$PWD" "$@" <<'PY'
 import sys
 log, wall, user, system, root = sys.argv[1], *map(float, sys.argv[2:5]), sys.argv[5]
 parts = {}
 units = 0
-for line in open(log):
+lines = [line for line in open(log) if len(line.split()) == 3]  # (a unit without a source: none)
+for line in lines:
     start, end, source = line.split()
     source = source.removeprefix(root + "/")
+    if "/Unity/" in source:  # a unity unit of the tests: tests/<executable>/unity_<k>_cxx.cxx
+        source = "tests/" + source.split("/Unity/")[0].split("/")[-1].removesuffix(".dir") + \
+                 "/" + source.split("/Unity/")[1]
     top, _, rest = source.partition("/")
     sub = rest.split("/")[0] if "/" in rest else ""
     part = source if source == "examples/debris_cloud.cpp" else (top + "/" + sub if sub else top)
+    if top == "tests": part = "tests"
     seconds, count = parts.get(part, (0.0, 0))
     parts[part] = (seconds + float(end) - float(start), count + 1)
     units += 1
 print(f"{units} translation units, {wall:.0f} s wall, {user + system:.0f} CPU-s (user + sys)")
 for part, (seconds, count) in sorted(parts.items(), key=lambda kv: -kv[1][0]):
     print(f"  {part}: {count} units, {seconds:.0f} s")
+if "--units" in sys.argv[6:]:  # every unit, the slowest first
+    for line in sorted(lines, key=lambda l: float(l.split()[0]) - float(l.split()[1])):
+        start, end, source = line.split()
+        if "/Unity/" in source:
+            source = source.split("/CMakeFiles/")[1].replace(".dir/Unity", "")
+        print(f"    {float(end) - float(start):6.1f} s  {source.removeprefix(root + '/')}")
 PY

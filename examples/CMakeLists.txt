@@ -1,9 +1,10 @@
 find_package(CLI11 REQUIRED)
 
-# The programs the README's quick start builds on their own (`--target`): they compile their
-# own solvers instead of linking hvsph_scheme_runs, which would make a newcomer's first build
-# compile all 45 of its solvers for the few each program uses (debris_cloud took 115 s instead
-# of 53, hvsph-run 145 s instead of 95, quiet on 2 cores).
+# The programs the README's quick start builds on their own (`--target`): they do not link
+# hvsph_scheme_runs, which would make a newcomer's first build compile all 50 of its solvers for
+# the few each program uses (debris_cloud took 115 s instead of 53, hvsph-run 145 s instead of
+# 95, quiet on 2 cores). debris_cloud compiles its own; hvsph-run links hvsph_run_solvers, its
+# own 28, which the other programs and the tests share (examples/scheme-runs/).
 set(HVSPH_SELF_CONTAINED_EXAMPLES debris_cloud hvsph_run)
 
 # hvsph_add_example(<name>): builds examples/<name>.cpp into <build>/examples/<name>.

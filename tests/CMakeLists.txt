@@ -6,15 +6,25 @@ target_link_libraries(hvsph_doctest_main PUBLIC doctest::doctest)
 target_compile_features(hvsph_doctest_main PUBLIC cxx_std_20)
 hvsph_target_warnings(hvsph_doctest_main)
 
-# One executable (and one CTest test) per tests/test_*.cpp. Label `unit` unless
-# the source declares its own labels with a line such as
+# One CTest test per tests/test_*.cpp, labelled `unit` unless the source declares its own labels
+# with a line such as
 #   // ctest-labels: stability slow
 # A build that will not run some labels (the ci-asan preset: acceptance, slow, consumer) lists
 # them in HVSPH_SKIP_TEST_LABELS, and the tests that carry one are not compiled at all.
+#
+# The sources of one set of labels make one executable, tests/hvsph_tests_<labels> (for example
+# hvsph_tests_unit_acceptance), compiled a few files to a translation unit (a unity build of
+# HVSPH_TEST_UNITY_BATCH files: the headers, the most of a small test's compile time, are read
+# once a unit instead of once a file; each file's code sits in a namespace of its own,
+# tests/unity_namespace.hpp). A file's CTest test runs that executable on the file's test cases
+# alone (doctest's --source-file), and fails if it finds none.
 set(HVSPH_SKIP_TEST_LABELS "" CACHE STRING
     "Test labels whose tests this build neither compiles nor registers (a ;-list)")
+set(HVSPH_TEST_UNITY_BATCH 5 CACHE STRING
+    "Test sources compiled together in one translation unit (1: each on its own)")
 file(GLOB HVSPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(SORT HVSPH_TEST_SOURCES)
+set(hvsph_test_groups "")
 foreach(source IN LISTS HVSPH_TEST_SOURCES)
   get_filename_component(name "${source}" NAME_WE)
   set(labels unit)
@@ -41,15 +51,29 @@ foreach(source IN LISTS HVSPH_TEST_SOURCES)
   if(skipped)
     continue()
   endif()
-  add_executable(${name} "${source}")
-  target_link_libraries(${name} PRIVATE hvsph::hvsph doctest::doctest hvsph_doctest_main
-                                        hvsph_scheme_runs)
-  hvsph_target_warnings(${name})
-  add_test(NAME ${name} COMMAND ${name})
+  list(JOIN labels "_" group)
+  if(NOT group IN_LIST hvsph_test_groups)
+    list(APPEND hvsph_test_groups ${group})
+    set(hvsph_test_labels_${group} "${labels}")
+  endif()
+  list(APPEND hvsph_test_sources_${group} "${source}")
+  set(executable hvsph_tests_${group})
+  add_test(NAME ${name} COMMAND ${executable} "--source-file=*/${name}.cpp")
   # Passive OpenMP waits: under `ctest -j2` on two cores, spinning barriers of concurrent test
   # processes would slow each other by orders of magnitude; results do not depend on it.
   set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 600
-                       ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+                       ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE"
+                       FAIL_REGULAR_EXPRESSION "test cases: +0 [|]")
+endforeach()
+foreach(group IN LISTS hvsph_test_groups)
+  set(executable hvsph_tests_${group})
+  add_executable(${executable} ${hvsph_test_sources_${group}})
+  target_link_libraries(${executable} PRIVATE hvsph::hvsph doctest::doctest hvsph_doctest_main
+                                              hvsph_scheme_runs)
+  set_target_properties(${executable} PROPERTIES UNITY_BUILD ON
+                        UNITY_BUILD_BATCH_SIZE ${HVSPH_TEST_UNITY_BATCH}
+                        UNITY_BUILD_UNIQUE_ID HVSPH_UNITY_ID)
+  hvsph_target_warnings(${executable})
 endforeach()
 
 if(HVSPH_MPI)
@@ -87,6 +111,8 @@ endif()
 # (hvsph.hpp; the shock-tube scene and L1 error; detail/openmp.hpp; the Noh and Sedov
 # scenes). Only diagnostics in include/hvsph/ count: HeaderFilterRegex in .clang-tidy keeps
 # the headers, the `.hpp` line filter drops those in the test sources themselves. One test per unit, so `ctest -j2` runs two.
+# These units stay out of the unity build: clang-tidy finds a file's flags by its own name in
+# compile_commands.json.
 # ---------------------------------------------------------------------------
 if(HVSPH_CLANG_TIDY)
   if(NOT CMAKE_EXPORT_COMPILE_COMMANDS)
@@ -95,6 +121,8 @@ if(HVSPH_CLANG_TIDY)
   find_program(HVSPH_CLANG_TIDY_EXE NAMES clang-tidy clang-tidy-14 REQUIRED)
   foreach(unit IN ITEMS test_axisymmetric test_stability_1d test_determinism
                         test_stability_noh_sedov)
+    set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/${unit}.cpp
+                                PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
     add_test(NAME clang_tidy_${unit}
       COMMAND ${HVSPH_CLANG_TIDY_EXE} -p ${PROJECT_BINARY_DIR} --quiet
         "--line-filter=[{\"name\":\".hpp\"}]" ${CMAKE_CURRENT_SOURCE_DIR}/${unit}.cpp)

@@ -14,6 +14,10 @@
 #include <numbers>
 #include <random>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 using hvsph::Axisymmetric;
@@ -226,3 +230,5 @@ TEST_CASE("RZ: the compatible flux at rest in a uniform gas: balanced but beside
   CHECK(rows[0] >= 10);
   CHECK(rows[2] >= 50);
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -23,6 +23,10 @@
 #include <string>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 using hvsph::Axisymmetric;
@@ -658,3 +662,5 @@ TEST_CASE("bodies that touch, or are apart, are accepted") {
   CHECK_NOTHROW(hvsph::add_body(xyz, sphere_at(-1.0), 0.2));
   CHECK_NOTHROW(hvsph::add_body(xyz, sphere_at(1.5), 0.2));
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -24,6 +24,10 @@
 #include <string>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 using hvsph::Axisymmetric;
 using hvsph::Body;
 using hvsph::Cylinder;
@@ -344,3 +348,5 @@ TEST_CASE("bad input is rejected with messages naming the parameter and value") 
           hvsph::impact_scene<Axisymmetric>(Cylinder{2.0, -3.0}, plate, 6.7, al, al, spacing);
         }) == "Cylinder: length must be > 0, got -3");
 }
+
+}  // namespace HVSPH_UNITY_ID

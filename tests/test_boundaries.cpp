@@ -21,6 +21,10 @@
 #include <type_traits>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 using hvsph::Line;
 using V = Line::Vector;
@@ -143,3 +147,5 @@ TEST_CASE("the RZ axis mirror and the held layers are a solver's own boundaries"
   static_assert(std::is_same_v<Column::Search, hvsph::CellList<Line>>);
   static_assert(std::is_same_v<Column::BoundaryList, hvsph::Boundaries<hvsph::HeldLayers, Wall>>);
 }
+
+}  // namespace HVSPH_UNITY_ID

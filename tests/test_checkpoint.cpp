@@ -33,6 +33,10 @@
 #include <string>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -330,3 +334,5 @@ TEST_CASE("the restoring constructor refuses an inconsistent state, naming the f
   CAPTURE(what_signal);
   CHECK(contains(what_signal, "state.signal.size()"));
 }
+
+}  // namespace HVSPH_UNITY_ID

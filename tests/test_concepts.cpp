@@ -23,6 +23,10 @@
 #include <span>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 using hvsph::Axisymmetric;
 using hvsph::Line;
 using hvsph::Plane;
@@ -192,3 +196,5 @@ TEST_CASE("concepts: the checks of this file are static_asserts; it compiled, so
   CHECK(library_policies_fit<Line>);
   CHECK_FALSE(hvsph::EquationOfState<EosReturningPressure>);
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -26,6 +26,10 @@
 #include <string>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 using hvsph::ArtificialConductivity;
 using hvsph::CubicBSpline;
 using hvsph::IdealGas;
@@ -308,3 +312,5 @@ TEST_CASE("permute_field: in place, any permutation (cycles of every length, fix
     CHECK(same);
   }
 }
+
+}  // namespace HVSPH_UNITY_ID

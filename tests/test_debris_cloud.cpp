@@ -16,6 +16,10 @@
 
 #include <cmath>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 TEST_CASE("weighted_quantile is the inverse of the mass-weighted distribution") {
   const std::vector<std::pair<double, double>> sample{{3.0, 1.0}, {1.0, 1.0}, {2.0, 2.0}};
   CHECK(hvsph::weighted_quantile(sample, 0.0) == 1.0);
@@ -119,3 +123,5 @@ TEST_CASE("4-1289 and 4-1291 in RZ at 0.2 mm, riemann-nc: u_c2 within 5 % of the
     CHECK(hvsph::relative_change(r.initial.total_energy(), r.final.total_energy()) <= 1e-3);
   }
 }
+
+}  // namespace HVSPH_UNITY_ID

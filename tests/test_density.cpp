@@ -26,6 +26,10 @@
 
 #ifdef _OPENMP
 #include <omp.h>
+
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
 #endif
 
 using hvsph::CubicBSpline;
@@ -240,3 +244,5 @@ TEST_CASE("gas into vacuum: riemann-sum carries an RZ cylinder to t = 1.2; the s
     MESSAGE("riemann RZ: stopped at t = " << solver.time());
   }
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -36,6 +36,10 @@
 #include <csignal>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
 #endif
 
 namespace {
@@ -219,3 +223,5 @@ TEST_CASE("the load-aware team reads /proc and leaves the cores that other proce
   CHECK(hvsph::solver_threads() == omp_get_max_threads());
 #endif
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -21,6 +21,10 @@
 #include <string>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 using hvsph::Line;
@@ -172,3 +176,5 @@ TEST_CASE("a bad ConstantAcceleration or ReflectingWall is refused, naming it") 
   CHECK(contains(bad_wall, "ReflectingWall"));
   CHECK(contains(bad_wall, "side"));
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -17,6 +17,10 @@
 #include <utility>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 using hvsph::IdealGas;
 using hvsph::MieGruneisen;
 
@@ -365,3 +369,5 @@ TEST_CASE("MieGruneisen: constructor rejects bad parameters, naming each") {
   CHECK_NOTHROW(MieGruneisen(rho0, c0, s_al, 0.0, 0.0));
   CHECK_NOTHROW(MieGruneisen(rho0, c0, s_al, gamma0, -1.0));
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -9,6 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 using hvsph::ExactRiemann;
 using hvsph::GasState;
 
@@ -363,3 +367,5 @@ TEST_CASE("ExactRiemann: trivial and one-sided problems") {
     check_right_wave(s);
   }
 }
+
+}  // namespace HVSPH_UNITY_ID

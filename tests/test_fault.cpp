@@ -23,6 +23,10 @@
 #include <string>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 using V = hvsph::Line::Vector;
@@ -156,3 +160,5 @@ TEST_CASE("SolverSettings::min_dt_fraction must be in (0, 1)") {
   fine.min_dt_fraction = 0.5;
   CHECK_NOTHROW(fine.validate());
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -24,6 +24,10 @@
 #include <type_traits>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 using hvsph::Line;
 using V = Line::Vector;
@@ -156,3 +160,5 @@ TEST_CASE("VTK files carry the declared fields") {
   CHECK(contains(text.str(), "Name=\"stages\""));
   CHECK(contains(text.str(), "Name=\"density\""));
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -26,6 +26,10 @@
 #include <string>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 using hvsph::Integrator;
@@ -249,3 +253,5 @@ TEST_CASE("an unknown integrator is refused, naming it") {
   CHECK(contains(what_settings, "integrator"));
   CHECK(contains(what_settings, "7"));
 }
+
+}  // namespace HVSPH_UNITY_ID

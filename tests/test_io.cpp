@@ -36,6 +36,10 @@
 #include <string_view>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 using hvsph::Axisymmetric;
 using hvsph::Line;
 using hvsph::Particles;
@@ -884,3 +888,5 @@ TEST_CASE("write_side_view_png refuses a bad window, text scale or time") {
                  "style.time must be finite, got nan"));
   CHECK(!fs::exists(dir.path / "x.png"));
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -11,6 +11,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 using hvsph::CubicBSpline;
 
 namespace {
@@ -208,3 +212,5 @@ TEST_CASE("CubicBSpline: 1D lattice sum of W is 1 (partition of unity on a regul
     CHECK(std::abs(sum - 1.0) <= 1e-13);
   }
 }
+
+}  // namespace HVSPH_UNITY_ID

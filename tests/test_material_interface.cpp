@@ -14,6 +14,10 @@
 #include <limits>
 #include <map>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 template <class I>
@@ -79,3 +83,5 @@ TEST_CASE("riemann (seed continuity): interface pressure at 6.7 km/s (known miss
           doctest::should_fail()) {
   check_interface<hvsph::RiemannNoCohesion>();
 }
+
+}  // namespace HVSPH_UNITY_ID

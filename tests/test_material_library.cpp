@@ -10,6 +10,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 TEST_CASE("every library material and gas has a unique name, a description and a source") {
   std::set<std::string> names;
   for (const hvsph::Material& m : hvsph::material_library()) {
@@ -46,3 +50,5 @@ TEST_CASE("an unknown gas is refused with the known names") {
     CHECK(std::string(e.what()) == "unknown gas 'argon' (known: ideal-gas, monatomic-gas)");
   }
 }
+
+}  // namespace HVSPH_UNITY_ID

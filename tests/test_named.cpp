@@ -15,6 +15,10 @@
 #include <type_traits>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 // The aliases next to Standard (interaction/standard.hpp).
@@ -144,3 +148,5 @@ TEST_CASE("named: every program's subset is drawn from the one table") {
           }));
   }
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -19,6 +19,10 @@
 #include <string>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 using hvsph::Plane;
@@ -464,3 +468,5 @@ TEST_CASE("CellList: a reused search gives the same lists as a fresh one, for an
   (void)threads_before;
 #endif
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -18,6 +18,10 @@
 #include <type_traits>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 using hvsph::ArtificialConductivity;
 using hvsph::CubicBSpline;
 using hvsph::Line;
@@ -667,3 +671,5 @@ TEST_CASE("ExactGasSolver: the exact star state of ExactRiemann, the jump pressu
   CHECK(vac.solution.u_star == doctest::Approx(0.0).epsilon(1e-14));
   CHECK(vac.jump_pressure == doctest::Approx(-0.4).epsilon(1e-12));
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -26,6 +26,10 @@
 
 #include "support.hpp"
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 using hvsph::find_material;
 using hvsph::Material;
 using hvsph::planar_impact;
@@ -264,3 +268,5 @@ TEST_CASE("plate impact: riemann-hybrid-cd, steel on 6061-T6 at 6.7 km/s within 
   CHECK(std::abs(r.free_surface_velocity_error()) <= 0.01);
   CHECK(r.energy_drift < 1e-4);
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -22,6 +22,10 @@
 #include <type_traits>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 using hvsph::ArtificialConductivity;
 using hvsph::MonaghanViscosity;
 using hvsph::Riemann;
@@ -187,3 +191,5 @@ TEST_CASE(
     doctest::should_fail()) {
   CHECK(star_plateau<hvsph::RiemannConductingSum>().worst <= 0.01);
 }
+
+}  // namespace HVSPH_UNITY_ID

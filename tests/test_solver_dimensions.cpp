@@ -9,6 +9,10 @@
 
 #include <cmath>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 using test_support::lattice;
@@ -70,3 +74,5 @@ TEST_CASE_TEMPLATE("a uniform gas at rest stays at rest in 1D, 2D and 3D", I, hv
   check_uniform_rest<hvsph::Plane, I>(20);
   check_uniform_rest<hvsph::Space, I>(12);
 }
+
+}  // namespace HVSPH_UNITY_ID

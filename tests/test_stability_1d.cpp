@@ -54,6 +54,10 @@
 
 #include "support.hpp"
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 using hvsph::Line;
@@ -439,3 +443,5 @@ TEST_CASE("stability 1D, leapfrog: LeBlanc") { check_case("leblanc", hvsph::Inte
 TEST_CASE("stability 1D, leapfrog: colliding cold flows, Mach 1033") {
   check_case("strong-shock", hvsph::Integrator::leapfrog);
 }
+
+}  // namespace HVSPH_UNITY_ID

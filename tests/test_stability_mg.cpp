@@ -43,6 +43,10 @@
 
 #include "mg_stability.hpp"
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 using hvsph::Line;
@@ -341,3 +345,5 @@ TEST_CASE("mg 1D: shocked plate released into vacuum at 1 km/s, spall") {
     CHECK(std::abs(po.spall_at - po.spall_expected) <= 0.25 * release_1.target_thickness);
   }
 }
+
+}  // namespace HVSPH_UNITY_ID

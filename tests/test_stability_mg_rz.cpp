@@ -45,6 +45,10 @@
 
 #include "mg_stability.hpp"
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 using hvsph::Axisymmetric;
@@ -359,3 +363,5 @@ TEST_CASE("mg RZ: debris clouds at 3 km/s (plugging) and 10 km/s, coarse") {
     }
   }
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -55,6 +55,10 @@
 #include "stability_checks.hpp"
 #include "support.hpp"
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 using hvsph::Axisymmetric;
@@ -607,3 +611,5 @@ TEST_CASE("noh sedov RZ: Noh at Δ = 0.02 and Sedov with HLLC (measurement)" * d
   report("sedov-rz", "riemann-hllc-sum", o, sedov.post_shock_density(), sedov.shock_radius(), 0);
   CHECK_MESSAGE(!o.faulted, o.fault);
 }
+
+}  // namespace HVSPH_UNITY_ID

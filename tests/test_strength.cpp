@@ -37,6 +37,10 @@
 #include <type_traits>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 using namespace strength_test;  // NOLINT(google-build-using-namespace): the shared helpers
 
 TEST_CASE("the Jaumann rate is traceless and turns a deviator with a rigid rotation") {
@@ -580,3 +584,5 @@ TEST_CASE("a solid's fields count in the solver's memory") {
   const std::size_t fields = 2 * n * (2 * sizeof(PackedTensor) + sizeof(double));
   CHECK(solid.memory_bytes() >= fluid.memory_bytes() + fields + n * sizeof(double));
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -21,6 +21,10 @@
 #include <cstdint>
 #include <string>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 //! e on the isentrope through (ρ0, 0) at ρ, by RK4 on de/dρ = p/ρ² (an integration of its own,
 //! in ρ, against the table's in η).
@@ -277,3 +281,5 @@ TEST_CASE("every library solid has Steinberg-Guinan parameters that build, with 
     }
   }
 }
+
+}  // namespace HVSPH_UNITY_ID

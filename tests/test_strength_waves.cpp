@@ -21,6 +21,10 @@
 #include <numbers>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 using namespace strength_test;  // NOLINT(google-build-using-namespace): the shared helpers
 
 namespace {
@@ -161,3 +165,5 @@ TEST_CASE("a plate impact sends an elastic precursor at the longitudinal sound s
                    "got 'copper' and 'al6061-t6'"));
   }
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -16,6 +16,10 @@
 #include <type_traits>
 #include <vector>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 //! Jittered (unequal h, so the pairs are listed with either particle), moving, ρ and e random.
@@ -213,3 +217,5 @@ TEST_CASE("the rate evaluator on its own gives the solver's rates, bit for bit")
   CHECK(same);
   CHECK(f.pair_count() == solver.pair_count());
 }
+
+}  // namespace HVSPH_UNITY_ID

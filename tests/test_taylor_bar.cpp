@@ -15,6 +15,10 @@
 #include <hvsph/dimension/cartesian.hpp>
 #include <hvsph/scene/taylor_bar.hpp>
 
+#include "unity_namespace.hpp"
+
+namespace HVSPH_UNITY_ID {
+
 namespace {
 
 //! A copper bar whose length and diameter are multiples of 0.762 mm (30 and 10 spacings).
@@ -95,3 +99,5 @@ TEST_CASE("Taylor bar, 6061-T6 at 373 m/s in RZ at 5 particles a radius: within 
   CHECK(std::abs(r.length_ratio / shot.length_ratio - 1.0) < 0.03);
   CHECK(std::abs(r.footprint_ratio / shot.footprint_ratio - 1.0) < 0.05);
 }
+
+}  // namespace HVSPH_UNITY_ID

@@ -8,8 +8,9 @@
 # installed with them.
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# The main program, the dispatch table and one translation unit of solver specialisations per
-# geometry.
+# The main program, the dispatch table and one translation unit of the runner's specialisations
+# per geometry; the solvers themselves are hvsph_run_solvers' (examples/scheme-runs/), which the
+# tests and the other programs share.
 hvsph_add_example(hvsph_run)
 target_sources(hvsph_run PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/schemes.cpp
@@ -17,7 +18,7 @@ target_sources(hvsph_run PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/schemes_2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/schemes_rz.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/schemes_3d.cpp)
-target_link_libraries(hvsph_run PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hvsph_run PRIVATE nlohmann_json::nlohmann_json hvsph_run_solvers)
 # With HVSPH_MPI it runs RZ and 3D scenes under mpirun (run.hpp, RunSolver), on one rank with the
 # bits of a build without it.
 if(HVSPH_MPI)

@@ -504,6 +504,7 @@ class Solver {
 
 #include "hvsph/detail/solver_steps.hpp"
 
-#ifdef HVSPH_COMPILED_SCHEME_RUNS  // the project's own build: its shared Solvers compiled once
+// The project's own build: its shared Solvers compiled once (detail/compiled_solvers.hpp).
+#if defined(HVSPH_COMPILED_SCHEME_RUNS) || defined(HVSPH_COMPILED_RUN_SOLVERS)
 #include "hvsph/detail/compiled_solvers.hpp"
 #endif
