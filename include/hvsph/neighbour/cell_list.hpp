@@ -243,22 +243,17 @@ class CellList {
 
   //! Narrow lists: for each i the j with h_j ≤ h_i within support·h_i (for pairs_once, of
   //! equal h only the j > i), in one pass over the candidates, in cell order and coded as one
-  //! run. The particles are cut into contiguous blocks, blocks_per_thread a thread, which the
-  //! threads take as they finish the last (a thread on a slower or shared core takes fewer: with
-  //! one block a thread, the first thread's block took 36 % longer than the second's in the
-  //! benchmarks' 3D step on this project's two-core machine, and the other thread waited). Each
-  //! block writes into its own region of the code array, sized from the same block's codes in the
-  //! last build (+1/16); the regions are then closed up in block order, so the lists do not
-  //! depend on the blocks or the thread count and need no second array. A block that outgrows its
-  //! region continues in a spill buffer.
+  //! run. Each thread takes a contiguous block of particles and writes into its own region of
+  //! the code array, sized from the same block's codes in the last build (+1/16); the regions are
+  //! then closed up in block order, so the lists do not depend on the thread count and need no
+  //! second array. A block that outgrows its region continues in a spill buffer.
   template <bool pairs_once>
   void gather_narrow(const std::vector<Vector>& x, const std::vector<double>& h, double support) {
     const std::size_t n = x.size();
     lists_.offsets.resize(n + 1);
     lists_.offsets[0] = 0;
-    constexpr std::size_t blocks_per_thread = 8;
-    const std::size_t blocks = std::min<std::size_t>(
-        n, blocks_per_thread * static_cast<std::size_t>(detail::team_threads()));
+    const std::size_t blocks =
+        std::min<std::size_t>(n, static_cast<std::size_t>(detail::team_threads()));
     if (last_block_total_.size() != blocks) last_block_total_.assign(blocks, 0);
     std::vector<std::uint64_t> region_start(blocks + 1, 0);
     for (std::size_t b = 0; b < blocks; ++b) {
