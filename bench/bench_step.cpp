@@ -70,12 +70,11 @@ void step(benchmark::State& state) {
                                         integrator);
   };
   auto solver = make();
-  // warm-up: allocates the step's buffers (skipped at 10^6, where that is < 1 % of a step) and
-  // gives the leapfrog the evaluation its steps start from (not skipped)
-  if (std::as_const(solver).particles().size() < 1000000 ||
-      integrator == hvsph::Integrator::leapfrog) {
-    solver.step();
-  }
+  // warm-up: allocates the step's buffers and gives the leapfrog the evaluation its steps start
+  // from. Not skipped at 10^6 either, where a step is longer than the minimum time and the one
+  // timed iteration would be the first step: 13 % slower than the later ones there (1.64 against
+  // 1.45 s, standard, 2 threads; docs/performance.md, "Threads: finer blocks ...").
+  solver.step();
   double t_step = 0.0, t_check = 0.0;
   for (auto _ : state) {
     if (restarts && solver.steps() >= fresh_after) {  // untimed: a fresh lattice before the cube's
