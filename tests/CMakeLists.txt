@@ -14,7 +14,7 @@ hvsph_target_warnings(hvsph_doctest_main)
 #
 # The sources of one set of labels make one executable, tests/hvsph_tests_<labels> (for example
 # hvsph_tests_unit_acceptance), compiled a few files to a translation unit (a unity build of
-# HVSPH_TEST_UNITY_BATCH files: the headers, the most of a small test's compile time, are read
+# HVSPH_TEST_UNITY_BATCH files: the headers, most of a small test's compile time, are read
 # once a unit instead of once a file; each file's code sits in a namespace of its own,
 # tests/unity_namespace.hpp). A file's CTest test runs that executable on the file's test cases
 # alone (doctest's --source-file), and fails if it finds none.
@@ -54,7 +54,6 @@ foreach(source IN LISTS HVSPH_TEST_SOURCES)
   list(JOIN labels "_" group)
   if(NOT group IN_LIST hvsph_test_groups)
     list(APPEND hvsph_test_groups ${group})
-    set(hvsph_test_labels_${group} "${labels}")
   endif()
   list(APPEND hvsph_test_sources_${group} "${source}")
   set(executable hvsph_tests_${group})
