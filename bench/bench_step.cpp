@@ -72,8 +72,8 @@ void step(benchmark::State& state) {
   auto solver = make();
   // warm-up: allocates the step's buffers and gives the leapfrog the evaluation its steps start
   // from. Not skipped at 10^6 either, where a step is longer than the minimum time and the one
-  // timed iteration would be the first step: 13 % slower than the later ones there (1.64 against
-  // 1.45 s, standard, 2 threads; docs/performance.md, "Threads: finer blocks ...").
+  // timed iteration would be the first step: 5 % (1 thread) and 12-16 % (2 threads) slower than
+  // the later ones there (docs/performance.md, "Threads: finer blocks ...").
   solver.step();
   double t_step = 0.0, t_check = 0.0;
   for (auto _ : state) {

@@ -24,29 +24,32 @@ read -r wall user sys < "$out/time"
 python3 - "$out/units.log" "$wall" "$user" "$sys" "$PWD" "$@" <<'PY'
 import sys
 log, wall, user, system, root = sys.argv[1], *map(float, sys.argv[2:5]), sys.argv[5]
+units = []  # (seconds, name): a source relative to the root, or tests/<executable>/unity_<k>_cxx.cxx
+for line in open(log):
+    fields = line.split()
+    if len(fields) != 3:  # (a compiler call without a source)
+        continue
+    start, end, source = fields
+    if "/Unity/" in source:  # a unity unit of the tests, in the build folder
+        executable, unit = source.split("/CMakeFiles/")[1].split(".dir/Unity/")
+        source = f"tests/{executable}/{unit}"
+    units.append((float(end) - float(start), source.removeprefix(root + "/")))
 parts = {}
-units = 0
-lines = [line for line in open(log) if len(line.split()) == 3]  # (a unit without a source: none)
-for line in lines:
-    start, end, source = line.split()
-    source = source.removeprefix(root + "/")
-    if "/Unity/" in source:  # a unity unit of the tests: tests/<executable>/unity_<k>_cxx.cxx
-        source = "tests/" + source.split("/Unity/")[0].split("/")[-1].removesuffix(".dir") + \
-                 "/" + source.split("/Unity/")[1]
-    top, _, rest = source.partition("/")
+for seconds, name in units:
+    top, _, rest = name.partition("/")
     sub = rest.split("/")[0] if "/" in rest else ""
-    part = source if source == "examples/debris_cloud.cpp" else (top + "/" + sub if sub else top)
-    if top == "tests": part = "tests"
-    seconds, count = parts.get(part, (0.0, 0))
-    parts[part] = (seconds + float(end) - float(start), count + 1)
-    units += 1
-print(f"{units} translation units, {wall:.0f} s wall, {user + system:.0f} CPU-s (user + sys)")
+    if top == "tests":
+        part = "tests"
+    elif name == "examples/debris_cloud.cpp":
+        part = name
+    else:
+        part = top + "/" + sub if sub else top
+    total, count = parts.get(part, (0.0, 0))
+    parts[part] = (total + seconds, count + 1)
+print(f"{len(units)} translation units, {wall:.0f} s wall, {user + system:.0f} CPU-s (user + sys)")
 for part, (seconds, count) in sorted(parts.items(), key=lambda kv: -kv[1][0]):
     print(f"  {part}: {count} units, {seconds:.0f} s")
 if "--units" in sys.argv[6:]:  # every unit, the slowest first
-    for line in sorted(lines, key=lambda l: float(l.split()[0]) - float(l.split()[1])):
-        start, end, source = line.split()
-        if "/Unity/" in source:
-            source = source.split("/CMakeFiles/")[1].replace(".dir/Unity", "")
-        print(f"    {float(end) - float(start):6.1f} s  {source.removeprefix(root + '/')}")
+    for seconds, name in sorted(units, reverse=True):
+        print(f"    {seconds:6.1f} s  {name}")
 PY

@@ -1,9 +1,49 @@
 // The dispatch table of hvsph-run (schemes.hpp).
 #include "schemes.hpp"
 
+#include <hvsph/detail/compiled_solvers.hpp>
+
 #include <algorithm>
 #include <string>
+#include <type_traits>
 #include <vector>
+
+// hvsph-run's solvers are compiled once, in hvsph_run_solvers, from the lists RUN_* of
+// hvsph/detail/compiled_solvers.hpp: the table below and those lists name the same 28 types. A
+// scheme added to one list and not the other would compile its solver twice (or one that nothing
+// runs), so the two are checked to hold the same types.
+namespace hvsph::detail {
+template <class... S>
+struct SolverList {
+  template <class T>
+  static constexpr bool holds = (std::is_same_v<T, S> || ...);
+  static constexpr std::size_t size = sizeof...(S);
+};
+#define HVSPH_LISTED(...) __VA_ARGS__,
+using RunSolverList =
+    SolverList<HVSPH_COMPILED_SOLVERS_RUN_1D(HVSPH_LISTED) HVSPH_COMPILED_SOLVERS_RUN_2D(
+        HVSPH_LISTED) HVSPH_COMPILED_SOLVERS_RUN_RZ(HVSPH_LISTED)
+                   HVSPH_COMPILED_SOLVERS_RUN_3D(HVSPH_LISTED) void>;
+#undef HVSPH_LISTED
+}  // namespace hvsph::detail
+
+#define HVSPH_RUNNER_COMPILED_ONCE(D, I, E, dimension, eos)                                       \
+  static_assert(hvsph::detail::RunSolverList::holds<hvsph::Solver<D, hvsph::CubicBSpline, I, E>>, \
+                "hvsph-run's scheme " dimension " " #I " " eos                                    \
+                " is not in HVSPH_COMPILED_SOLVERS_RUN_* (hvsph/detail/compiled_solvers.hpp)");
+#define HVSPH_RUNNER_COUNT(D, I, E, dimension, eos) +1
+HVSPH_RUNNER_SCHEMES_1D(HVSPH_RUNNER_COMPILED_ONCE)
+HVSPH_RUNNER_SCHEMES_2D(HVSPH_RUNNER_COMPILED_ONCE)
+HVSPH_RUNNER_SCHEMES_RZ(HVSPH_RUNNER_COMPILED_ONCE)
+HVSPH_RUNNER_SCHEMES_3D(HVSPH_RUNNER_COMPILED_ONCE)
+// (the list's last entry is its terminator, void)
+static_assert(
+    hvsph::detail::RunSolverList::size - 1 ==
+        0 HVSPH_RUNNER_SCHEMES_1D(HVSPH_RUNNER_COUNT) HVSPH_RUNNER_SCHEMES_2D(HVSPH_RUNNER_COUNT)
+            HVSPH_RUNNER_SCHEMES_RZ(HVSPH_RUNNER_COUNT) HVSPH_RUNNER_SCHEMES_3D(HVSPH_RUNNER_COUNT),
+    "HVSPH_COMPILED_SOLVERS_RUN_* and hvsph-run's table hold different numbers of solvers");
+#undef HVSPH_RUNNER_COMPILED_ONCE
+#undef HVSPH_RUNNER_COUNT
 
 namespace runner {
 
