@@ -61,8 +61,9 @@ hvsph::Particles<Line> pulse(int n = 400) {
   return p;
 }
 
-template <class I, class S = hvsph::CellList<Line>>
-using SolverOf = hvsph::Solver<Line, hvsph::CubicBSpline, I, hvsph::IdealGas, S>;
+//! A solver of the pulse, with the default search unless a search S is given.
+template <class I, class... S>
+using SolverOf = hvsph::Solver<Line, hvsph::CubicBSpline, I, hvsph::IdealGas, S...>;
 
 //! Velocities by particle id at t_end, run with Courant number `courant`.
 template <class I>

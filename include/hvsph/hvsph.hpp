@@ -18,6 +18,7 @@
 #include "hvsph/domain/one_process.hpp"
 #include "hvsph/neighbour/cell_list.hpp"
 #include "hvsph/neighbour/neighbour_codes.hpp"
+#include "hvsph/neighbour/skin_lists.hpp"
 #include "hvsph/particles.hpp"
 #include "hvsph/fault.hpp"
 #include "hvsph/solver.hpp"
