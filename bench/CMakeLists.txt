@@ -11,9 +11,11 @@ foreach(source IN LISTS HVSPH_BENCH_SOURCES)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
 # The memory benchmark's heap high-water mark (bench/heap_counter.hpp).
-if(TARGET bench_pair_loops)
-  target_sources(bench_pair_loops PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/heap_counter.cpp)
-endif()
+foreach(target IN ITEMS bench_pair_loops bench_skin_lists)
+  if(TARGET ${target})
+    target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/heap_counter.cpp)
+  endif()
+endforeach()
 # The hvsph half of bench/sphexa-side-by-side.sh (issue 21, item 5), built with the benchmarks
 # so that CI compiles it (its two solvers are among hvsph_scheme_runs'); no test runs it.
 add_executable(sedov_side_by_side ${CMAKE_CURRENT_SOURCE_DIR}/sedov_side_by_side.cpp)

@@ -7,7 +7,9 @@
 // the leapfrog; `-drift`: the same lattice moving as a whole at 5 (Mach 4.2), which changes
 // nothing for either search (the test is on relative displacement). Items = particles:
 // items_per_second is particle·steps/s. fresh_share: the share of the evaluations that built
-// the lists fresh (SkinLists; 1 for CellList).
+// the lists fresh (SkinLists; 1 for CellList). bytes_per_particle: Solver::memory_bytes() / n;
+// peak_bytes_per_particle: the heap's high-water mark (bench/heap_counter.hpp) from the first
+// solver's construction to its 40th step, fresh builds included, per particle.
 //
 // impact/<geometry>/threads:<t>: the debris cloud 4-1289 (9.6 mm 2024-T4 sphere, 0.8 mm
 // 6061-T6 plate, 6.68 km/s; riemann-hybrid-nc, Mie-Grüneisen, η = 1.3: the debris_cloud
@@ -23,6 +25,7 @@
 #include <utility>
 
 #include "common.hpp"
+#include "heap_counter.hpp"
 
 namespace {
 
@@ -54,12 +57,15 @@ void step(benchmark::State& state) {
     return hvsph::Solver<Space, hvsph::CubicBSpline, I, hvsph::IdealGas, S>(
         std::move(p), {hvsph::IdealGas(bench::adiabatic_index)}, I{}, settings);
   };
+  const std::size_t before = bench::heap::live_bytes();
+  bench::heap::reset_peak();
   auto solver = make();
   solver.step();  // warm-up, as bench_step's
-  double fresh = 0.0;
+  double fresh = 0.0, peak = 0.0;
   int runs = 0;
   for (auto _ : state) {
     if (solver.steps() >= fresh_after) {  // untimed: a fresh lattice (bench_step's module comment)
+      if (runs == 0) peak = static_cast<double>(bench::heap::peak_bytes() - before);
       fresh += fresh_share_of(solver.search());
       ++runs;
       solver = make();
@@ -69,6 +75,7 @@ void step(benchmark::State& state) {
     solver.step();
     state.SetIterationTime(bench::seconds_since(t0));
   }
+  if (runs == 0) peak = static_cast<double>(bench::heap::peak_bytes() - before);
   fresh += fresh_share_of(solver.search());
   ++runs;
   const std::size_t n = std::as_const(solver).particles().size();
@@ -78,6 +85,7 @@ void step(benchmark::State& state) {
       static_cast<double>(solver.pair_count()) / static_cast<double>(n);
   state.counters["fresh_share"] = fresh / runs;
   state.counters["bytes_per_particle"] = bench::bytes_per_particle(solver);
+  state.counters["peak_bytes_per_particle"] = peak / static_cast<double>(n);
 }
 
 template <class D, class S>

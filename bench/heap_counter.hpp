@@ -3,8 +3,8 @@
 // the arrays a solver keeps between steps; what a step allocates for a while (the neighbour
 // build's sorted copies, a reorder's permuted field) shows only in the peak. The counting
 // replacements of the global operator new and delete are in bench/heap_counter.cpp, which only
-// bench_pair_loops links (bench/CMakeLists.txt); they count malloc_usable_size, the bytes that
-// glibc's allocator really hands out.
+// bench_pair_loops and bench_skin_lists link (bench/CMakeLists.txt); they count malloc_usable_size,
+// the bytes that glibc's allocator really hands out.
 #include <cstddef>
 
 namespace bench::heap {

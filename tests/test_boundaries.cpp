@@ -144,7 +144,7 @@ TEST_CASE("the RZ axis mirror and the held layers are a solver's own boundaries"
                                hvsph::Effects<hvsph::ConstantAcceleration<Line>>,
                                hvsph::Boundaries<Wall>, hvsph::SspRk3>;
   static_assert(std::is_same_v<Column::TimeIntegration, hvsph::SspRk3>);
-  static_assert(std::is_same_v<Column::Search, hvsph::SkinLists<Line>>);
+  static_assert(std::is_same_v<Column::Search, hvsph::CellList<Line>>);
   static_assert(std::is_same_v<Column::BoundaryList, hvsph::Boundaries<hvsph::HeldLayers, Wall>>);
 }
 

@@ -5,7 +5,8 @@
 // on when they were kept), with CellList's cell order; they are kept through a translation of
 // any size and built afresh after a shear that could bring unlisted pairs within reach; a
 // solver on them runs a shock tube and a block that hits another to the states of a solver on
-// CellList within round-off, building fresh lists in only a share of its evaluations.
+// CellList within round-off, building fresh lists in only a share of its evaluations, and a
+// restart from its state continues the bits of the run that kept its lists.
 #include <doctest/doctest.h>
 
 #include <hvsph/dimension/cartesian.hpp>
@@ -207,6 +208,25 @@ TEST_CASE("a solver on SkinLists gives CellList's states to round-off, with fewe
     CAPTURE(skin.search().builds());
     CAPTURE(skin.search().fresh_builds());
     CHECK(skin.search().fresh_builds() * 3 < skin.search().builds());
+  }
+  SUBCASE("Sod's shock tube, 1D, restarted: the bits of the run that was not") {
+    hvsph::Particles<Line> p;
+    for (int i = 0; i < 320; ++i) {
+      p.add(Line::Vector(-1.0 + (i + 0.5) / 320), Line::Vector(0.0), 1.0 / 320, 1.0, 2.5);
+    }
+    for (int i = 0; i < 40; ++i) {
+      p.add(Line::Vector((i + 0.5) / 40), Line::Vector(0.0), 1.0 / 320, 0.125, 2.0);
+    }
+    using Solver = StandardSolver<Line, hvsph::SkinLists<Line>>;
+    Solver run(p, {hvsph::IdealGas(1.4)});
+    for (int k = 0; k < 37; ++k) run.step();  // between re-sortings (every 16 steps)
+    Solver resumed(run.particles(), {hvsph::IdealGas(1.4)}, {}, run.settings(), run.state());
+    for (int k = 0; k < 30; ++k) {
+      run.step();
+      resumed.step();
+    }
+    CHECK(largest_relative_difference(run.particles(), resumed.particles()) == 0.0);
+    CHECK(run.search().fresh_builds() < run.search().builds());  // the run kept lists
   }
   SUBCASE("a block hitting another at Mach 3, 2D") {
     hvsph::Particles<Plane> p;

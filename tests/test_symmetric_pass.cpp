@@ -200,7 +200,7 @@ TEST_CASE("the rate evaluator on its own gives the solver's rates, bit for bit")
   using D = hvsph::Space;
   using I = hvsph::Riemann2;
   using Evaluator =
-      hvsph::RateEvaluator<D, hvsph::CubicBSpline, I, hvsph::IdealGas, hvsph::SkinLists<D>,
+      hvsph::RateEvaluator<D, hvsph::CubicBSpline, I, hvsph::IdealGas, hvsph::CellList<D>,
                            hvsph::Boundaries<hvsph::HeldLayers>, hvsph::Effects<>>;
   hvsph::Solver<D, hvsph::CubicBSpline, I, hvsph::IdealGas> solver(lattice<D>(6, 11),
                                                                    {hvsph::IdealGas(1.4)});

@@ -37,9 +37,9 @@ namespace hvsph {
 
 //! SPH solver: it composes and computes nothing itself. A Dimension, a Kernel, a
 //! PairInteraction and an EquationOfState (one parameter set per material) at compile time,
-//! and Options in any order: a NeighbourSearch (SkinLists<D> by default, CellList<D> on a
-//! distributed domain), `Effects<...>` (none), `Boundaries<...>` (added to the solver's own: the
-//! axis mirror of RZ and the held layers), a TimeIntegrator (by default the one
+//! and Options in any order: a NeighbourSearch (CellList<D> by default; SkinLists<D> keeps its
+//! lists across evaluations), `Effects<...>` (none), `Boundaries<...>` (added to the solver's own:
+//! the axis mirror of RZ and the held layers), a TimeIntegrator (by default the one
 //! SolverSettings::integrator names) and a domain (OneProcess by default; MpiDomain, hvsph/mpi.hpp,
 //! docs/architecture.md "The domain"). The integrator advances the state, asking the RateEvaluator
 //! (the spatial operator) for rates; the time step is the smallest of the Courant, acceleration and

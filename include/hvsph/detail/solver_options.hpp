@@ -11,7 +11,6 @@
 #include "hvsph/integrator/by_name.hpp"
 #include "hvsph/neighbour/anchored_lists.hpp"
 #include "hvsph/neighbour/cell_list.hpp"
-#include "hvsph/neighbour/skin_lists.hpp"
 
 namespace hvsph::detail {
 
@@ -67,13 +66,9 @@ struct SolverOptions {
   template <class T>
   struct IsDomain : std::bool_constant<DomainOption<T>> {};
   using Domain = typename FirstOption<IsDomain, OneProcess, Options...>::type;
-  //! The search: on one process SkinLists (lists that survive evaluations while the particles
-  //! move little relative to each other); on a distributed domain CellList, whose halo changes
-  //! at every evaluation, and on a reproducible one the same lists in anchored order.
+  //! The search: CellList, or on a reproducible domain the same lists in anchored order.
   using Search = typename FirstOption<
-      IsSearch,
-      std::conditional_t<reproducible_domain<Domain>(), AnchoredLists<D>,
-                         std::conditional_t<Domain::distributed, CellList<D>, SkinLists<D>>>,
+      IsSearch, std::conditional_t<reproducible_domain<Domain>(), AnchoredLists<D>, CellList<D>>,
       Options...>::type;
   static_assert(!reproducible_domain<Domain>() || anchored_order<Search>(),
                 "a reproducible domain needs a search in anchored order (AnchoredLists)");

@@ -230,6 +230,7 @@ class SkinLists {
                        !still_cover(built_x_, built_h_, x, h, support);
     if (fresh) {
       ++fresh_builds_;
+      kept_ = CodedNeighbourLists{};  // (the peak of a fresh build holds the widened lists)
       CellList<D> widened;
       std::vector<double> widened_h(h.size());
       for (std::size_t i = 0; i < h.size(); ++i) widened_h[i] = h[i] * (1.0 + skin);
