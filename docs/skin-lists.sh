@@ -22,8 +22,8 @@ for b in data["benchmarks"]:
 print(f"{data['context']['date']}, {data['context']['num_cpus']} cores, load average "
       f"{', '.join(f'{x:.2f}' for x in data['context'].get('load_avg', []))}; medians of 3\n")
 print("| step | n | η | threads | CellList (k particle·steps/s) | SkinLists | SkinLists / CellList "
-      "| fresh builds | bytes/particle CellList / SkinLists |")
-print("|---|---|---|---|---|---|---|---|---|")
+      "| fresh builds | bytes/particle kept, CellList / SkinLists | heap peak, bytes/particle |")
+print("|---|---|---|---|---|---|---|---|---|---|")
 for scheme in ("standard", "riemann", "standard-leapfrog", "standard-drift"):
     for eta in (120, 144):
         for threads in (1, 2):
@@ -35,7 +35,8 @@ for scheme in ("standard", "riemann", "standard-leapfrog", "standard-drift"):
             ra, rb = a["items_per_second"] / 1e3, b["items_per_second"] / 1e3
             print(f"| {scheme} | {a['n']:.0f} | {eta / 100} | {threads} | {ra:.0f} | {rb:.0f} | "
                   f"{rb / ra:.2f} | {100 * b['fresh_share']:.0f} % | "
-                  f"{a['bytes_per_particle']:.0f} / {b['bytes_per_particle']:.0f} |")
+                  f"{a['bytes_per_particle']:.0f} / {b['bytes_per_particle']:.0f} | "
+                  f"{a['peak_bytes_per_particle']:.0f} / {b['peak_bytes_per_particle']:.0f} |")
 print("\n| 4-1289 impact | particles | steps | threads | CellList (s) | SkinLists (s) | speed-up "
       "| fresh builds | largest velocity difference / impact speed |")
 print("|---|---|---|---|---|---|---|---|---|")
