@@ -6,7 +6,8 @@
 // any size and built afresh after a shear that could bring unlisted pairs within reach; a
 // solver on them runs a shock tube and a block that hits another to the states of a solver on
 // CellList within round-off, building fresh lists in only a share of its evaluations, and a
-// restart from its state continues the bits of the run that kept its lists.
+// restart from its state continues the bits of the run that kept its lists, as one thread
+// gives the bits of two.
 #include <doctest/doctest.h>
 
 #include <hvsph/dimension/cartesian.hpp>
@@ -25,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "thread_support.hpp"
 #include "unity_namespace.hpp"
 
 namespace HVSPH_UNITY_ID {
@@ -227,6 +229,15 @@ TEST_CASE("a solver on SkinLists gives CellList's states to round-off, with fewe
     }
     CHECK(largest_relative_difference(run.particles(), resumed.particles()) == 0.0);
     CHECK(run.search().fresh_builds() < run.search().builds());  // the run kept lists
+    // and one thread gives the bits of two
+    const auto run_with = [&](int threads) {
+      return with_threads(threads, [&] {
+        Solver tube(p, {hvsph::IdealGas(1.4)});
+        for (int k = 0; k < 67; ++k) tube.step();
+        return tube.particles();
+      });
+    };
+    CHECK(largest_relative_difference(run_with(1), run_with(2)) == 0.0);
   }
   SUBCASE("a block hitting another at Mach 3, 2D") {
     hvsph::Particles<Plane> p;
