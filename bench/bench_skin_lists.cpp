@@ -98,17 +98,10 @@ template <class D, class S>
 std::pair<double, ImpactSolver<D, S>> impact_run(double spacing, double until) {
   hvsph::DebrisCloud scene = hvsph::debris_cloud_case("4-1289").scene;
   scene.spacing = spacing;
-  const hvsph::Material& projectile = hvsph::find_material(scene.projectile_material);
-  const hvsph::Material& plate = hvsph::find_material(scene.plate_material);
-  const double gap = 0.5 * scene.spacing;
-  ImpactSolver<D, S> solver(
-      hvsph::impact_scene<D>(scene.shape(),
-                             hvsph::Plate{scene.plate_thickness, scene.resolved_plate_radius()},
-                             scene.velocity, projectile, plate, scene.spacing, gap),
-      {hvsph::material_model<hvsph::MieGruneisen>(projectile),
-       hvsph::material_model<hvsph::MieGruneisen>(plate)},
-      {}, hvsph::debris_cloud_settings());
-  const double contact = gap / scene.velocity;
+  ImpactSolver<D, S> solver(hvsph::debris_cloud_particles<D>(scene),
+                            hvsph::debris_cloud_materials<hvsph::MieGruneisen>(scene), {},
+                            hvsph::debris_cloud_settings());
+  const double contact = hvsph::debris_cloud_contact_time(scene);
   solver.run_until(contact);
   const auto t0 = bench::Clock::now();
   solver.run_until(contact + until);

@@ -218,16 +218,12 @@ auto make_solver(P particles, std::vector<E> materials, const hvsph::SolverSetti
 template <class Domain, class D>
 void run_cloud(const Options& o, int rank, int ranks) {
   using I = hvsph::RiemannHybridNoCohesion;  // the debris clouds' default scheme
-  const auto& shot = hvsph::debris_cloud_case("4-1289").scene;
-  const auto& projectile = hvsph::find_material(shot.projectile_material);
-  const auto& plate = hvsph::find_material(shot.plate_material);
-  const double gap = 0.5 * o.spacing;
-  auto particles = hvsph::impact_scene<D>(
-      shot.shape(), hvsph::Plate{shot.plate_thickness, shot.resolved_plate_radius()}, shot.velocity,
-      projectile, plate, o.spacing, gap);
+  hvsph::DebrisCloud shot = hvsph::debris_cloud_case("4-1289").scene;
+  shot.spacing = o.spacing;
   auto solver = make_solver<D, I, hvsph::MieGruneisen, Domain>(
-      std::move(particles), {projectile.eos(), plate.eos()}, hvsph::debris_cloud_settings());
-  solver.run_until(gap / shot.velocity);  // to first contact, untimed
+      hvsph::debris_cloud_particles<D>(shot),
+      hvsph::debris_cloud_materials<hvsph::MieGruneisen>(shot), hvsph::debris_cloud_settings());
+  solver.run_until(hvsph::debris_cloud_contact_time(shot));  // to first contact, untimed
   measure(o, rank, ranks, solver);
 }
 

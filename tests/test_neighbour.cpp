@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "neighbour_support.hpp"
 #include "unity_namespace.hpp"
 
 namespace HVSPH_UNITY_ID {
@@ -41,14 +42,6 @@ struct Cloud {
   std::vector<typename D::Vector> x;
   std::vector<double> h;
 };
-
-//! The neighbours of i in the order the search lists them.
-template <class S>
-std::vector<std::uint32_t> listed_neighbours(const S& search, std::size_t i) {
-  std::vector<std::uint32_t> out;
-  for (const std::uint32_t j : search.neighbours(i)) out.push_back(j);
-  return out;
-}
 
 template <class S>
 std::vector<std::uint32_t> sorted_neighbours(const S& search, std::size_t i) {

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "neighbour_support.hpp"
 #include "thread_support.hpp"
 #include "unity_namespace.hpp"
 
@@ -38,13 +39,6 @@ using hvsph::Plane;
 using hvsph::Space;
 
 static_assert(hvsph::NeighbourSearch<hvsph::SkinLists<Space>, Space>);
-
-template <class S>
-std::vector<std::uint32_t> listed(const S& search, std::size_t i) {
-  std::vector<std::uint32_t> out;
-  for (const std::uint32_t j : search.neighbours(i)) out.push_back(j);
-  return out;
-}
 
 //! Particles whose list in `skin` is not CellList's at (x, h) in increasing index (with each
 //! pair once, only its j > i), and +1 if the cell orders, pair counts or index reaches differ;
@@ -63,11 +57,11 @@ std::size_t differing(const hvsph::SkinLists<D>& skin, const std::vector<typenam
   hvsph::IndexReach reach;
   for (std::size_t i = 0; i < x.size(); ++i) {
     std::vector<std::uint32_t> expected;
-    for (const std::uint32_t j : listed(cells, i)) {
+    for (const std::uint32_t j : listed_neighbours(cells, i)) {
       if (!pairs_once || j > i) expected.push_back(j);
     }
     std::sort(expected.begin(), expected.end());
-    differ += listed(skin, i) != expected || listed(fresh, i) != expected;
+    differ += listed_neighbours(skin, i) != expected || listed_neighbours(fresh, i) != expected;
     for (const std::uint32_t j : expected) {
       reach.forward = std::max<std::size_t>(reach.forward, j > i ? j - i : 0);
       reach.backward = std::max<std::size_t>(reach.backward, j < i ? i - j : 0);
@@ -187,18 +181,24 @@ double largest_relative_difference(const P& a, const P& b) {
   return worst;
 }
 
+//! Sod's tube of equal masses on [-1, 1]: ρ 1 | 0.125, p 1 | 0.1, γ = 1.4, 320 | 40 particles.
+hvsph::Particles<Line> sod_tube() {
+  hvsph::Particles<Line> p;
+  const int left = 320, right = 40;
+  for (int i = 0; i < left; ++i) {
+    p.add(Line::Vector(-1.0 + (i + 0.5) / left), Line::Vector(0.0), 1.0 / left, 1.0, 2.5);
+  }
+  for (int i = 0; i < right; ++i) {
+    p.add(Line::Vector((i + 0.5) / right), Line::Vector(0.0), 1.0 / left, 0.125, 2.0);
+  }
+  return p;
+}
+
 }  // namespace
 
 TEST_CASE("a solver on SkinLists gives CellList's states to round-off, with fewer fresh builds") {
   SUBCASE("Sod's shock tube, 1D") {
-    hvsph::Particles<Line> p;
-    const int left = 320, right = 40;  // equal masses: ρ 1 | 0.125, p 1 | 0.1, γ = 1.4
-    for (int i = 0; i < left; ++i) {
-      p.add(Line::Vector(-1.0 + (i + 0.5) / left), Line::Vector(0.0), 1.0 / left, 1.0, 2.5);
-    }
-    for (int i = 0; i < right; ++i) {
-      p.add(Line::Vector((i + 0.5) / right), Line::Vector(0.0), 1.0 / left, 0.125, 2.0);
-    }
+    const hvsph::Particles<Line> p = sod_tube();
     StandardSolver<Line, hvsph::CellList<Line>> cells(p, {hvsph::IdealGas(1.4)});
     StandardSolver<Line, hvsph::SkinLists<Line>> skin(p, {hvsph::IdealGas(1.4)});
     cells.run_until(0.15);
@@ -212,13 +212,7 @@ TEST_CASE("a solver on SkinLists gives CellList's states to round-off, with fewe
     CHECK(skin.search().fresh_builds() * 3 < skin.search().builds());
   }
   SUBCASE("Sod's shock tube, 1D, restarted: the bits of the run that was not") {
-    hvsph::Particles<Line> p;
-    for (int i = 0; i < 320; ++i) {
-      p.add(Line::Vector(-1.0 + (i + 0.5) / 320), Line::Vector(0.0), 1.0 / 320, 1.0, 2.5);
-    }
-    for (int i = 0; i < 40; ++i) {
-      p.add(Line::Vector((i + 0.5) / 40), Line::Vector(0.0), 1.0 / 320, 0.125, 2.0);
-    }
+    const hvsph::Particles<Line> p = sod_tube();
     using Solver = StandardSolver<Line, hvsph::SkinLists<Line>>;
     Solver run(p, {hvsph::IdealGas(1.4)});
     for (int k = 0; k < 37; ++k) run.step();  // between re-sortings (every 16 steps)

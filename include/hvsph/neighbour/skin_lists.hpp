@@ -192,27 +192,17 @@ class SkinLists {
         rest /= extent[static_cast<std::size_t>(d)];
       }
       constexpr int offsets = D::dims == 1 ? 3 : D::dims == 2 ? 9 : 27;
-      for (int o = 0; o < offsets; ++o) {
-        std::int64_t other = 0;
+      for (int o = 0; o < offsets; ++o) {  // o in base 3: a step of -1, 0 or +1 along each d
+        std::int64_t other = index, stride = 1;
         bool inside = true;
-        int code = o;
-        for (int d = 0; d < D::dims; ++d) {
+        for (int d = 0, code = o; d < D::dims; ++d, code /= 3) {
           const std::int64_t step = code % 3 - 1;
-          code /= 3;
           const std::int64_t c = q[static_cast<std::size_t>(d)] + step;
           inside = inside && c >= 0 && c < extent[static_cast<std::size_t>(d)];
-        }
-        if (!inside) continue;
-        code = o;
-        std::int64_t stride = 1;
-        for (int d = 0; d < D::dims; ++d) {
-          const std::int64_t step = code % 3 - 1;
-          code /= 3;
           other += step * stride;
           stride *= extent[static_cast<std::size_t>(d)];
         }
-        other += index;
-        if (other < index) continue;
+        if (!inside || other < index) continue;
         const Cell& b = grid[static_cast<std::size_t>(other)];
         if (b.empty()) continue;
         covered = covered && detail::union_diameter(a, b) <=
@@ -289,17 +279,16 @@ class SkinLists {
       reach_of_block[block] = reach;
     }
     std::partial_sum(lists.offsets.begin(), lists.offsets.end(), lists.offsets.begin());
-    lists.codes.resize(lists.offsets[n]);
-    lists.codes.shrink_to_fit();
-    std::uint64_t at = 0;
+    std::vector<std::uint16_t> joined;
+    joined.reserve(lists.offsets[n]);
     IndexReach reach;
     for (std::size_t b = 0; b < blocks; ++b) {
-      std::copy(block_codes[b].begin(), block_codes[b].end(),
-                lists.codes.begin() + static_cast<std::ptrdiff_t>(at));
-      at += block_codes[b].size();
+      joined.insert(joined.end(), block_codes[b].begin(), block_codes[b].end());
+      std::vector<std::uint16_t>().swap(block_codes[b]);
       reach.forward = std::max(reach.forward, reach_of_block[b].forward);
       reach.backward = std::max(reach.backward, reach_of_block[b].backward);
     }
+    lists.codes.swap(joined);
     lists.entries = std::accumulate(entries.begin(), entries.end(), std::size_t{0});
     return reach;
   }

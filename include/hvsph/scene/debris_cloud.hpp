@@ -203,6 +203,27 @@ M debris_cloud_material(const Material& m, [[maybe_unused]] const DebrisCloud& s
 }
 }  // namespace detail
 
+//! The particles of `scene` at its spacing: the projectile half a spacing before the plate
+//! (impact_scene; time is counted from first contact, debris_cloud_contact_time after the start).
+template <BodyDimension D>
+Particles<D> debris_cloud_particles(const DebrisCloud& scene) {
+  return impact_scene<D>(scene.shape(), Plate{scene.plate_thickness, scene.resolved_plate_radius()},
+                         scene.velocity, find_material(scene.projectile_material),
+                         find_material(scene.plate_material), scene.spacing, 0.5 * scene.spacing);
+}
+
+//! When the projectile of debris_cloud_particles touches the plate.
+inline double debris_cloud_contact_time(const DebrisCloud& scene) {
+  return 0.5 * scene.spacing / scene.velocity;
+}
+
+//! The materials of `scene` as material model M: the projectile's (material 0), the plate's.
+template <class M>
+std::vector<M> debris_cloud_materials(const DebrisCloud& scene) {
+  return {detail::debris_cloud_material<M>(find_material(scene.projectile_material), scene),
+          detail::debris_cloud_material<M>(find_material(scene.plate_material), scene)};
+}
+
 //! The solver of a debris cloud: on one process, the Solver without options; on a distributed
 //! Domain (MpiDomain, hvsph/mpi.hpp), the same with that domain.
 template <class D, class I, class M, class Domain>
@@ -225,16 +246,10 @@ DebrisCloudResult<D> simulate_debris_cloud(const DebrisCloud& scene, int snapsho
   scene.validate();
   detail::require(snapshots >= 1, "simulate_debris_cloud", "snapshots", ">= 1", snapshots);
   settings.validate();
-  const Material& projectile = find_material(scene.projectile_material);
-  const Material& plate = find_material(scene.plate_material);
-  const double gap = 0.5 * scene.spacing;
-  Particles<D> particles =
-      impact_scene<D>(scene.shape(), Plate{scene.plate_thickness, scene.resolved_plate_radius()},
-                      scene.velocity, projectile, plate, scene.spacing, gap);
+  Particles<D> particles = debris_cloud_particles<D>(scene);
   const auto start = std::chrono::steady_clock::now();
   const std::size_t count = particles.size();
-  std::vector<M> materials{detail::debris_cloud_material<M>(projectile, scene),
-                           detail::debris_cloud_material<M>(plate, scene)};
+  std::vector<M> materials = debris_cloud_materials<M>(scene);
   const auto make_solver = [&] {
     if constexpr (Domain::distributed) {
       return DebrisCloudSolver<D, I, M, Domain>(std::move(particles), std::move(materials),
@@ -245,7 +260,7 @@ DebrisCloudResult<D> simulate_debris_cloud(const DebrisCloud& scene, int snapsho
     }
   };
   auto solver = make_solver();
-  const double contact = gap / scene.velocity;
+  const double contact = debris_cloud_contact_time(scene);
   DebrisCloudResult<D> result;
   result.initial = solver.budget();
   result.particles = count;
