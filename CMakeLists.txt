@@ -23,6 +23,7 @@ option(HVSPH_BUILD_BENCHMARKS "Build hvsph's benchmarks" ${PROJECT_IS_TOP_LEVEL}
 option(HVSPH_WARNINGS_AS_ERRORS "Treat warnings in hvsph's own tests/examples/benchmarks as errors" OFF)
 option(HVSPH_CLANG_TIDY "Add CTest tests (label tidy) that run clang-tidy over the headers" OFF)
 option(HVSPH_MPI "Add the target hvsph::mpi (the MPI domain, on Open MPI and Zoltan) and its tests" OFF)
+option(HVSPH_VECTOR_PAIRS "Run the symmetric pair pass across SIMD lanes; adds -fno-math-errno -fno-trapping-math to hvsph::hvsph" OFF)
 
 # ---------------------------------------------------------------------------
 # Dependencies
@@ -40,8 +41,8 @@ if(HVSPH_USE_OPENMP)
 endif()
 
 # ---------------------------------------------------------------------------
-# The header-only library. It carries no compile options of its own: only its
-# include directory, the C++20 requirement and its dependencies.
+# The header-only library. It carries no compile options of its own (but those of
+# HVSPH_VECTOR_PAIRS): only its include directory, the C++20 requirement and its dependencies.
 # ---------------------------------------------------------------------------
 add_library(hvsph INTERFACE)
 add_library(hvsph::hvsph ALIAS hvsph)
@@ -52,6 +53,16 @@ target_include_directories(hvsph INTERFACE
 target_link_libraries(hvsph INTERFACE Eigen3::Eigen)
 if(HVSPH_OPENMP_USED)
   target_link_libraries(hvsph INTERFACE OpenMP::OpenMP_CXX)
+endif()
+# The pair pass across lanes (include/hvsph/evaluation/lane_pass.hpp). The compiler vectorises
+# its loop only where a square root need not set errno and a select need not keep a floating-point
+# trap from firing: the two flags below, which every program built on hvsph::hvsph then takes
+# (hvsph reads neither errno nor the floating-point exception flags).
+if(HVSPH_VECTOR_PAIRS)
+  target_compile_definitions(hvsph INTERFACE HVSPH_VECTOR_PAIRS=1)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(hvsph INTERFACE -fno-math-errno -fno-trapping-math)
+  endif()
 endif()
 
 # The distributed domain (include/hvsph/mpi.hpp): hvsph::hvsph with MPI's C interface and

@@ -16,6 +16,12 @@ foreach(target IN ITEMS bench_pair_loops bench_skin_lists)
     target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/heap_counter.cpp)
   endif()
 endforeach()
+# The pair pass across lanes against one pair at a time (bench/bench_lane_pass.cpp): both with the
+# flags of HVSPH_VECTOR_PAIRS, whatever the option, so that the two rows of a pair differ in the
+# pass alone.
+if(TARGET bench_lane_pass AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(bench_lane_pass PRIVATE -fno-math-errno -fno-trapping-math)
+endif()
 # The hvsph half of bench/sphexa-side-by-side.sh (issue 21, item 5), built with the benchmarks
 # so that CI compiles it (its two solvers are among hvsph_scheme_runs'); no test runs it.
 add_executable(sedov_side_by_side ${CMAKE_CURRENT_SOURCE_DIR}/sedov_side_by_side.cpp)

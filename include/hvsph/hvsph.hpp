@@ -67,6 +67,7 @@
 #include "hvsph/evaluation/ghosts.hpp"
 #include "hvsph/evaluation/gradients.hpp"
 #include "hvsph/evaluation/density_sum.hpp"
+#include "hvsph/evaluation/lane_pass.hpp"
 #include "hvsph/evaluation/time_step_votes.hpp"
 #include "hvsph/evaluation/rate_evaluator.hpp"
 #include "hvsph/integrator/integrator.hpp"

@@ -17,6 +17,7 @@
 #include "hvsph/evaluation/density_sum.hpp"
 #include "hvsph/evaluation/ghosts.hpp"
 #include "hvsph/evaluation/gradients.hpp"
+#include "hvsph/evaluation/lane_pass.hpp"
 #include "hvsph/evaluation/pair_pass.hpp"
 #include "hvsph/evaluation/rates.hpp"
 #include "hvsph/evaluation/stress_pass.hpp"
@@ -171,6 +172,15 @@ class RateEvaluator {
   //! sums in the pass's block order, not in an order anchored to the particles.
   static constexpr bool symmetric_pass =
       !has_ghosts && !D::has_geometric_sources && !detail::anchored_order<S>();
+  //! Whether the pair states carry the materials' shock slopes and γ (the contact solver reads
+  //! them).
+  static constexpr bool reads_shock_slope = detail::needs_shock_slope<I>();
+  static constexpr bool reads_gamma = detail::needs_gamma<I>();
+  //! Whether the symmetric pass runs across lanes (evaluation/lane_pass.hpp): where the build or
+  //! the interaction asks for it (detail::vector_pairs), for first-order interactions (a
+  //! reconstruction's gradients are matrices) of materials without strength.
+  static constexpr bool across_lanes =
+      symmetric_pass && detail::vector_pairs<I>() && !I::needs_gradients && !has_strength;
   //! Whether the search lists each pair once (CellList::build_pairs_once), for the symmetric
   //! pass (and the symmetric gradient pass of second-order interactions).
   static constexpr bool pairs_once = symmetric_pass && requires(S & s, const std::vector<Vector>& x,
@@ -406,6 +416,7 @@ class RateEvaluator {
   friend struct GradientPass<RateEvaluator>;
   friend struct DensitySumPass<RateEvaluator>;
   friend struct StressPass<RateEvaluator>;
+  friend struct LanePairPass<RateEvaluator>;
 
   void update_smoothing_lengths(Particles<D>& p) const {
     const std::size_t n = p.size();
@@ -636,9 +647,19 @@ class RateEvaluator {
   template <bool skip_halo_pairs = false>
   void accumulate_each_pair_once(std::size_t rated) {
     signal_.assign(sound_speed_.begin(), sound_speed_.end());
-    for_each_owner_in_blocks([this, rated](std::size_t i, NeighbourBuffer& buffer) {
-      accumulate_pairs_of<skip_halo_pairs>(i, buffer, rated);
-    });
+    if constexpr (across_lanes) {
+      // the interaction with its run-time switches resolved: no branch in a lane
+      with_terms_resolved(interaction_, [this, rated](const auto& interaction) {
+        for_each_owner_in_blocks([&](std::size_t i, NeighbourBuffer& buffer) {
+          LanePairPass<RateEvaluator>::template add_pairs_of<skip_halo_pairs>(*this, interaction, i,
+                                                                              buffer, rated);
+        });
+      });
+    } else {
+      for_each_owner_in_blocks([this, rated](std::size_t i, NeighbourBuffer& buffer) {
+        accumulate_pairs_of<skip_halo_pairs>(i, buffer, rated);
+      });
+    }
   }
 
   //! Adds the pairs i owns (owned_neighbours_of) to the rates and signal velocities of i and j.

@@ -103,6 +103,18 @@ PairRates<D> rates_of_pair(const I& interaction, const State& i, const State& j,
   }
 }
 
+//! Calls f with `interaction` with its run-time switches resolved (`with_terms_resolved`: the
+//! terms that are off compiled out, those that are on without a test), where it has any, else
+//! with the interaction itself.
+template <class I, class F>
+void with_terms_resolved(const I& interaction, F&& f) {
+  if constexpr (requires { interaction.with_terms_resolved(f); }) {
+    interaction.with_terms_resolved(f);
+  } else {
+    f(interaction);
+  }
+}
+
 //! 1/ρ̄_ij = 2/(ρ_i + ρ_j), the inverse of the pair's mean density.
 template <Dimension D>
 double inverse_mean_density(const PairState<D>& i, const PairState<D>& j) {

@@ -1,5 +1,6 @@
 #pragma once
 #include <cmath>
+#include <type_traits>
 
 #include "hvsph/detail/checks.hpp"
 #include "hvsph/interaction/heat_flux.hpp"
@@ -37,10 +38,11 @@ struct MonaghanViscosity {
   template <Dimension D>
   double pi(const PairState<D>& i, const PairState<D>& j, const PairGeometry<D>& g,
             double inverse_rho_bar) const {
-    // v_ij·x_ij = -r (U_i - U_j) with x_ij = x_i - x_j = -r e_ij
+    // v_ij·x_ij = -r (U_i - U_j) with x_ij = x_i - x_j = -r e_ij; μ = 0 for a receding pair,
+    // so Π = 0 there, without a branch (a loop across pairs vectorises)
     const double vx = -g.r * (axial_velocity(i, g) - axial_velocity(j, g));
-    if (vx >= 0.0) return 0.0;
-    const double mu = g.h_ij * vx / (g.r * g.r + epsilon * g.h_ij * g.h_ij);
+    const double approaching_vx = vx < 0.0 ? vx : 0.0;
+    const double mu = g.h_ij * approaching_vx / (g.r * g.r + epsilon * g.h_ij * g.h_ij);
     return (-alpha * 0.5 * (i.c + j.c) * mu + beta * mu * mu) * inverse_rho_bar;
   }
 };
@@ -57,6 +59,13 @@ struct NoViscosity {
   double pi(const PairState<D>&, const PairState<D>&, const PairGeometry<D>&, double) const {
     return 0.0;
   }
+};
+
+//! Policy P (a viscosity or heat flux with a run-time switch) known to be on: `active()` is a
+//! constant, so a pair takes no branch on it (Standard::with_terms_resolved).
+template <class P>
+struct SwitchedOn : P {
+  static constexpr bool active() { return true; }
 };
 
 //! Standard SPH, the seed's comparison scheme: seed eqs. (4)-(6) with an optional artificial
@@ -92,7 +101,7 @@ struct Standard {
     [[maybe_unused]] const double inverse_rho_bar = inverse_mean_density(i, j);
     double pressure_term = (i.p + j.p) * (inverse_rho_i * inverse_rho_j);
     if constexpr (Viscosity::enabled) {
-      if (viscosity.active()) {  // a branch that never changes
+      if (viscosity.active()) {  // a branch that never changes (none for SwitchedOn)
         pressure_term += viscosity.pi(i, j, g, inverse_rho_bar);
       }
     }
@@ -113,6 +122,35 @@ struct Standard {
       out.j.de += heat_flux.energy_rate(i.mass, j.e, i.e, terms, g.dwdr);
     }
     return out;
+  }
+
+  //! Calls f with this interaction's switches resolved: each term that is off at run time
+  //! (α = β = 0, α_u = 0) compiled out, each that is on SwitchedOn, so that its pairs take no
+  //! branch on them (the pair pass across lanes, evaluation/lane_pass.hpp, which vectorises only
+  //! a loop without branches). The rates are those of this interaction, bit for bit.
+  template <class F>
+  void with_terms_resolved(F&& f) const {
+    const auto with_heat_flux = [&](const auto& resolved_viscosity) {
+      using V = std::decay_t<decltype(resolved_viscosity)>;
+      if constexpr (HeatFlux::enabled) {
+        if (heat_flux.active()) {
+          f(Standard<V, SwitchedOn<HeatFlux>>{resolved_viscosity, {heat_flux}});
+        } else {
+          f(Standard<V, NoHeatFlux>{resolved_viscosity, {}});
+        }
+      } else {
+        f(Standard<V, HeatFlux>{resolved_viscosity, heat_flux});
+      }
+    };
+    if constexpr (Viscosity::enabled) {
+      if (viscosity.active()) {
+        with_heat_flux(SwitchedOn<Viscosity>{viscosity});
+      } else {
+        with_heat_flux(NoViscosity{});
+      }
+    } else {
+      with_heat_flux(viscosity);
+    }
   }
 
   //! Signal velocity for the Courant limit (Monaghan 1997).
