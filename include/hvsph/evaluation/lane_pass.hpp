@@ -79,7 +79,7 @@ struct LanePairPass {
   template <bool skip_halo_pairs, class J>
   static void add_pairs_of(Ev& ev, const J& interaction, std::size_t i, NeighbourBuffer& buffer,
                            [[maybe_unused]] std::size_t rated) {
-    const Owner<J> owner{lane_state<J>(ev.load(i)), ev.particles().h[i], ev.inverse_h_[i],
+    const Owner<J> owner{lane_state<J>(ev, i), ev.particles().h[i], ev.inverse_h_[i],
                          ev.gradient_scale_[i]};
     const std::size_t listed = ev.owned_neighbours_of(i, buffer).size();
     // whole chunks: the last one padded with i itself, whose lanes the sums skip
@@ -130,49 +130,32 @@ struct LanePairPass {
   }
 
  private:
-  template <class J, class State>
-  static LaneState<J> lane_state(const State& s) {
-    LaneState<J> l;
+  //! Particle j's pair state for the lanes, as RateEvaluator::load gives it; x and v read at
+  //! dims·j + d of the particle arrays, an index that a vector gather takes.
+  template <class J>
+  [[gnu::always_inline]] static inline LaneState<J> lane_state(const Ev& ev, std::size_t j) {
+    const auto& p = ev.particles();
+    static_assert(sizeof(typename D::Vector) == dims * sizeof(double),
+                  "LanePairPass: vectors stored without padding");
+    const double* x = p.x.data()->data();
+    const double* v = p.v.data()->data();
+    LaneState<J> s;
     for (int d = 0; d < dims; ++d) {
-      l.x[d] = s.x[d];
-      l.v[d] = s.v[d];
+      s.x[d] = x[dims * j + d];
+      s.v[d] = v[dims * j + d];
     }
-    l.mass = s.mass;
-    l.rho = s.rho;
-    l.inverse_rho = s.inverse_rho;
-    l.e = s.e;
-    l.p = s.p;
-    l.c = s.c;
-    l.shock_slope = s.shock_slope;
-    l.gamma = s.gamma;
-    return l;
+    ev.load_scalars(j, s);
+    return s;
   }
 
-  //! One lane: the pair (i, j) as RateEvaluator::geometry and load give it, every output
+  //! One lane: the pair (i, j) as RateEvaluator::geometry gives it, every output
   //! unconditional (a select or an early return would keep the loop from vectorising).
   template <class J>
   [[gnu::always_inline]] static inline void evaluate_pair(const Ev& ev, const J& interaction,
                                                           const Owner<J>& i, std::size_t j,
                                                           Chunk& out, std::size_t k) {
     const auto& p = ev.particles();
-    static_assert(sizeof(typename D::Vector) == dims * sizeof(double),
-                  "LanePairPass: vectors stored without padding");
-    // component d of particle j at dims·j + d: an index that a vector gather takes
-    const double* x = p.x.data()->data();
-    const double* v = p.v.data()->data();
-    LaneState<J> b;
-    for (int d = 0; d < dims; ++d) {
-      b.x[d] = x[dims * j + d];
-      b.v[d] = v[dims * j + d];
-    }
-    b.mass = D::kernel_mass(p.m[j], p.x[j]);
-    b.rho = p.rho[j];
-    b.inverse_rho = ev.inverse_density_[j];
-    b.e = p.e[j];
-    b.p = ev.pressure_[j];
-    b.c = ev.sound_speed_[j];
-    if constexpr (Ev::reads_shock_slope) b.shock_slope = ev.shock_slope_[j];
-    if constexpr (Ev::reads_gamma) b.gamma = ev.gamma_[j];
+    const LaneState<J> b = lane_state<J>(ev, j);
     const typename LaneDim::Vector dx = b.x - i.state.x;
     const double r2 = dx.squaredNorm();
     PairGeometry<LaneDim> g;

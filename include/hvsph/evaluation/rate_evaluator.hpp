@@ -172,10 +172,6 @@ class RateEvaluator {
   //! sums in the pass's block order, not in an order anchored to the particles.
   static constexpr bool symmetric_pass =
       !has_ghosts && !D::has_geometric_sources && !detail::anchored_order<S>();
-  //! Whether the pair states carry the materials' shock slopes and γ (the contact solver reads
-  //! them).
-  static constexpr bool reads_shock_slope = detail::needs_shock_slope<I>();
-  static constexpr bool reads_gamma = detail::needs_gamma<I>();
   //! Whether the symmetric pass runs across lanes (evaluation/lane_pass.hpp): where the build or
   //! the interaction asks for it (detail::vector_pairs), for first-order interactions (a
   //! reconstruction's gradients are matrices) of materials without strength.
@@ -504,6 +500,19 @@ class RateEvaluator {
     State s;
     s.x = p.x[i];
     s.v = p.v[i];
+    load_scalars(i, s);
+    if constexpr (I::needs_gradients) {
+      s.grad_p = grad_p_[i];
+      s.strain_rate = detail::unpack<D::dims>(strain_rate_[i]);
+    }
+    return s;
+  }
+
+  //! The scalars of real particle i's pair state (all but x, v and the gradients), into a state of
+  //! any dimension type: load()'s, and the lanes' (evaluation/lane_pass.hpp).
+  template <class PairStateOf>
+  [[gnu::always_inline]] inline void load_scalars(std::size_t i, PairStateOf& s) const {
+    const Particles<D>& p = particles();
     if constexpr (D::has_geometric_sources)
       s.mass = kernel_mass_[i];
     else
@@ -515,11 +524,6 @@ class RateEvaluator {
     s.c = sound_speed_[i];
     if constexpr (detail::needs_shock_slope<I>()) s.shock_slope = shock_slope_[i];
     if constexpr (detail::needs_gamma<I>()) s.gamma = gamma_[i];
-    if constexpr (I::needs_gradients) {
-      s.grad_p = grad_p_[i];
-      s.strain_rate = detail::unpack<D::dims>(strain_rate_[i]);
-    }
-    return s;
   }
 
   //! The D × D block of the deviatoric stress of neighbour index k (materials with strength); a
