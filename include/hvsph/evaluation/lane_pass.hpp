@@ -45,6 +45,13 @@ constexpr bool vector_pairs() {
 }
 }  // namespace detail
 
+#if defined(__clang__)
+#pragma clang diagnostic push
+// a build that cannot vectorise the lanes' loop (without the flags of HVSPH_VECTOR_PAIRS, or
+// unoptimised) runs the lanes in turn; clang reports the loop at its function, hence the whole
+// struct
+#pragma clang diagnostic ignored "-Wpass-failed"
+#endif
 //! The lane pass of RateEvaluator Ev (its friend): first-order interactions of fluids and solids
 //! without strength, in the symmetric pass.
 template <class Ev>
@@ -66,21 +73,13 @@ struct LanePairPass {
     alignas(64) double signal[lanes], apart[lanes];
   };
 
-  //! What the pair arithmetic sees of particle i, once for all its pairs.
-  template <class J>
-  struct Owner {
-    LaneState<J> state;
-    double h, inverse_h, gradient_scale;
-  };
-
   //! Adds the pairs that i owns to the rates and signal velocities of i and j, as
   //! RateEvaluator::accumulate_pairs_of does; with a halo, the pairs of two particles from
   //! `rated` on are left out.
   template <bool skip_halo_pairs, class J>
   static void add_pairs_of(Ev& ev, const J& interaction, std::size_t i, NeighbourBuffer& buffer,
                            [[maybe_unused]] std::size_t rated) {
-    const Owner<J> owner{lane_state<J>(ev, i), ev.particles().h[i], ev.inverse_h_[i],
-                         ev.gradient_scale_[i]};
+    const LaneState<J> owner = lane_state<J>(ev, i);
     const std::size_t listed = ev.owned_neighbours_of(i, buffer).size();
     // whole chunks: the last one padded with i itself, whose lanes the sums skip
     const std::size_t padded = (listed + lanes - 1) / lanes * lanes;
@@ -92,18 +91,10 @@ struct LanePairPass {
     double v_sig = 0.0;
     Chunk out;
     for (std::size_t start = 0; start < listed; start += lanes) {
-#if defined(__clang__)
-#pragma clang diagnostic push
-// a build that cannot vectorise (without the flags above, or unoptimised) runs the lanes in turn
-#pragma clang diagnostic ignored "-Wpass-failed"
-#endif
       HVSPH_PRAGMA(omp simd)
       for (std::size_t k = 0; k < lanes; ++k) {
-        evaluate_pair(ev, interaction, owner, js[start + k], out, k);
+        evaluate_pair(ev, interaction, i, owner, js[start + k], out, k);
       }
-#if defined(__clang__)
-#pragma clang diagnostic pop
-#endif
       const std::size_t count = std::min(lanes, listed - start);
       for (std::size_t k = 0; k < count; ++k) {  // in list order: the bits of one pair at a time
         const std::size_t j = js[start + k];
@@ -152,23 +143,16 @@ struct LanePairPass {
   //! unconditional (a select or an early return would keep the loop from vectorising).
   template <class J>
   [[gnu::always_inline]] static inline void evaluate_pair(const Ev& ev, const J& interaction,
-                                                          const Owner<J>& i, std::size_t j,
-                                                          Chunk& out, std::size_t k) {
-    const auto& p = ev.particles();
+                                                          std::size_t i, const LaneState<J>& a,
+                                                          std::size_t j, Chunk& out,
+                                                          std::size_t k) {
     const LaneState<J> b = lane_state<J>(ev, j);
-    const typename LaneDim::Vector dx = b.x - i.state.x;
+    const typename LaneDim::Vector dx = b.x - a.x;
     const double r2 = dx.squaredNorm();
     PairGeometry<LaneDim> g;
-    g.r = std::sqrt(r2);  // 0 for coincident particles: a lane of NaN, which the sums skip
-    const double inverse_r = 1.0 / g.r;
-    g.e_ij = dx * inverse_r;
-    g.h_ij = 0.5 * (i.h + p.h[j]);
-    // Mean of the two kernels' slopes (Hernquist & Katz 1989, ApJS 70, eq. 2.10), as
-    // RateEvaluator::geometry has it
-    g.dwdr_i = i.gradient_scale * K::shape_slope(g.r * i.inverse_h);
-    g.dwdr_j = ev.gradient_scale_[j] * K::shape_slope(g.r * ev.inverse_h_[j]);
-    g.dwdr = 0.5 * (g.dwdr_i + g.dwdr_j);
-    const PairRates<LaneDim> r = rates_of_pair(interaction, i.state, b, g);
+    // r = 0 for coincident particles: a lane of NaN, which the sums skip
+    ev.fill_geometry(i, j, dx, r2, g);
+    const PairRates<LaneDim> r = rates_of_pair(interaction, a, b, g);
     out.apart[k] = r2 > 0.0 ? 1.0 : 0.0;
     out.drho_i[k] = r.i.drho;
     out.de_i[k] = r.i.de;
@@ -178,8 +162,11 @@ struct LanePairPass {
       out.dv_i[d][k] = r.i.dv[d];
       out.dv_j[d][k] = r.j.dv[d];
     }
-    out.signal[k] = interaction.signal_velocity(i.state, b, g);
+    out.signal[k] = interaction.signal_velocity(a, b, g);
   }
 };
+#if defined(__clang__)
+#pragma clang diagnostic pop
+#endif
 
 }  // namespace hvsph

@@ -623,6 +623,14 @@ class RateEvaluator {
     const Vector dx = search_positions()[j] - particles().x[i];
     const double r2 = dx.squaredNorm();
     if (!(r2 > 0.0)) return false;
+    fill_geometry(i, j, dx, r2, g);
+    return true;
+  }
+  //! The pair geometry of neighbour indices i and j from x_j - x_i and its r² > 0, for any vector
+  //! type (geometry()'s, and the lanes' of evaluation/lane_pass.hpp).
+  template <class V, class Geometry>
+  [[gnu::always_inline]] inline void fill_geometry(std::size_t i, std::size_t j, const V& dx,
+                                                   double r2, Geometry& g) const {
     g.r = std::sqrt(r2);
     const double inverse_r = 1.0 / g.r;
     g.e_ij = dx * inverse_r;
@@ -632,7 +640,6 @@ class RateEvaluator {
     g.dwdr_i = gradient_scale_[i] * K::shape_slope(g.r * inverse_h_[i]);
     g.dwdr_j = gradient_scale_[j] * K::shape_slope(g.r * inverse_h_[j]);
     g.dwdr = 0.5 * (g.dwdr_i + g.dwdr_j);
-    return true;
   }
 
   std::span<const std::uint32_t> owned_neighbours_of(std::size_t i, NeighbourBuffer& buffer) const {
