@@ -75,6 +75,9 @@ void fill_neighbour_lists(NeighbourLists& lists, const std::vector<Vector>& x,
 //! neighbours are also neighbours in memory. Each particle i scans the cells within support·h_i
 //! for the j with h_j ≤ h_i; the pairs where j has the larger h are the transpose of those lists.
 //! So a particle of large h costs a wide scan, but it never widens the scan of the others.
+//! A scan leaves out the cells at either end of a row that hold no j it would list, known from
+//! each cell's smallest h (and, for build_pairs_once, its largest index): where h grows across
+//! the stencil, and for pairs listed once among equal h, about half the cells.
 //! build_pairs_once() keeps each pair with the particle whose scan found it (of equal h, the
 //! smaller index) and skips the transpose: the lists of a pass that evaluates each pair once.
 //!
@@ -144,8 +147,8 @@ class CellList {
     const auto bytes = [](const auto& v) { return detail::capacity_bytes(v); };
     std::size_t total = bytes(lists_.offsets) + bytes(lists_.codes) + bytes(cell_of_) +
                         bytes(cell_start_) + bytes(order_) + D::dims * bytes(sorted_x_[0]) +
-                        bytes(sorted_h_) + bytes(narrow_length_) + bytes(block_count_) +
-                        bytes(last_entry_);
+                        bytes(sorted_h_) + bytes(cell_min_h_) + bytes(cell_max_index_) +
+                        bytes(narrow_length_) + bytes(block_count_) + bytes(last_entry_);
     for (const auto& b : buffers_) total += bytes(b);
     for (const auto& r : scratch_) total += bytes(r);
     return total;
@@ -164,6 +167,7 @@ class CellList {
       return;
     }
     bin(x, h, support);
+    summarise_cells();
     if (each_pair_once) {
       gather_narrow<true>(x, h, support);
     } else {
@@ -196,6 +200,7 @@ class CellList {
     std::nth_element(sorted_h_.begin(), sorted_h_.begin() + static_cast<std::ptrdiff_t>(n / 2),
                      sorted_h_.end());
     cell_size_ = 0.5 * support * sorted_h_[n / 2];
+    inverse_cell_size_ = 1.0 / cell_size_;
     const double h_max = *std::max_element(h.begin(), h.end());
     if (!(cell_size_ > 0.0) || !std::isfinite(support * h_max)) {
       throw std::invalid_argument("CellList::build: support * h must be finite and > 0");
@@ -238,6 +243,25 @@ class CellList {
     for (std::size_t k = 0; k < n; ++k) {
       for (int d = 0; d < D::dims; ++d) sorted_x_[static_cast<std::size_t>(d)][k] = x[order_[k]][d];
       sorted_h_[k] = h[order_[k]];
+    }
+  }
+
+  //! Each cell's smallest h and largest particle index (an empty cell: h = +∞), by which a scan
+  //! leaves out the cells that hold no j it lists.
+  void summarise_cells() {
+    const std::size_t cells = cell_start_.size() - 1;
+    cell_min_h_.resize(cells);
+    cell_max_index_.resize(cells);
+    HVSPH_PARALLEL_FOR
+    for (std::size_t c = 0; c < cells; ++c) {
+      double min_h = std::numeric_limits<double>::infinity();
+      std::uint32_t max_index = 0;
+      for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+        min_h = std::min(min_h, sorted_h_[k]);
+        max_index = std::max(max_index, order_[k]);
+      }
+      cell_min_h_[c] = min_h;
+      cell_max_index_[c] = max_index;
     }
   }
 
@@ -291,7 +315,19 @@ class CellList {
         const double reach = support * hi;
         const double reach2 = reach * reach;
         const auto self = static_cast<std::uint32_t>(i);  // the lambda reloaded i per candidate
+        // whether cell c may hold a j that i lists (its smallest h, its largest index)
+        const auto may_list = [&](std::uint64_t c) {
+          const double min_h = cell_min_h_[c];
+          if constexpr (pairs_once)
+            return min_h < hi || (min_h == hi && cell_max_index_[c] > self);
+          else
+            return min_h <= hi;
+        };
         visit_rows(xi, reach, [&](std::uint64_t first_cell, std::uint64_t last_cell) {
+          // the row trimmed to the cells from the first to the last that may hold a listed j
+          while (first_cell <= last_cell && !may_list(first_cell)) ++first_cell;
+          if (first_cell > last_cell) return;
+          while (!may_list(last_cell)) --last_cell;  // stops at first_cell at the latest
           const std::uint32_t k_begin = cell_start_[first_cell], k_end = cell_start_[last_cell + 1];
           block_candidates += k_end - k_begin;
           if (found.size() < count + (k_end - k_begin)) {
@@ -399,6 +435,8 @@ class CellList {
     for (auto& coordinate : sorted_x_) std::vector<double>().swap(coordinate);
     std::vector<double>().swap(sorted_h_);
     std::vector<std::uint32_t>().swap(cell_of_);
+    std::vector<double>().swap(cell_min_h_);
+    std::vector<std::uint32_t>().swap(cell_max_index_);
     std::vector<std::uint32_t>().swap(narrow_length_);
     std::vector<std::uint32_t>().swap(block_count_);
     std::vector<std::uint32_t>().swap(last_entry_);
@@ -519,12 +557,15 @@ class CellList {
   //! linear index and their particles consecutive in cell order. Rows whose distance from x
   //! across the other coordinates exceeds `reach` are skipped, and each row is trimmed to the
   //! cells the remaining reach can touch: the scan covers the sphere, not its bounding box.
+  //! The reach is widened by a relative 1e-9, far more than the rounding of the cell bounds, the
+  //! square root and scan_index: the rows only ever hold more cells than they need, never fewer.
   template <class F>
-  void visit_rows(const Vector& x, double reach, F&& f) const {
+  void visit_rows(const Vector& x, double exact_reach, F&& f) const {
+    const double reach = exact_reach * (1.0 + 1e-9);
     Coordinates lo{}, hi{};
     for (int d = 0; d < D::dims; ++d) {
-      lo[d] = std::max<std::int64_t>(cell_index(x[d] - reach, d), 0);
-      hi[d] = std::min<std::int64_t>(cell_index(x[d] + reach, d), extent_[d] - 1);
+      lo[d] = std::max<std::int64_t>(scan_index(x[d] - reach, d), 0);
+      hi[d] = std::min<std::int64_t>(scan_index(x[d] + reach, d), extent_[d] - 1);
     }
     const double reach2 = reach * reach;
     Coordinates q = lo;
@@ -538,8 +579,8 @@ class CellList {
       }
       if (across2 < reach2) {
         const double along = std::sqrt(reach2 - across2);
-        const std::int64_t first = std::max(lo[0], cell_index(x[0] - along, 0));
-        const std::int64_t last = std::min(hi[0], cell_index(x[0] + along, 0));
+        const std::int64_t first = std::max(lo[0], scan_index(x[0] - along, 0));
+        const std::int64_t last = std::min(hi[0], scan_index(x[0] + along, 0));
         if (first <= last) {
           Coordinates row = q;
           row[0] = first;
@@ -561,8 +602,14 @@ class CellList {
   std::int64_t cell_index(double v, int d) const {
     return static_cast<std::int64_t>((v - lower_[d]) / cell_size_);
   }
+  //! cell_index by a multiplication, which may differ from it by one where v lies within
+  //! rounding of a cell bound: for the bounds of a scan only (visit_rows), which has a margin.
+  std::int64_t scan_index(double v, int d) const {
+    return static_cast<std::int64_t>((v - lower_[d]) * inverse_cell_size_);
+  }
 
   double cell_size_ = 0.0;
+  double inverse_cell_size_ = 0.0;
   Vector lower_ = Vector::Zero();
   Coordinates extent_{};
   std::vector<std::uint32_t> cell_of_;
@@ -570,6 +617,8 @@ class CellList {
   std::vector<std::uint32_t> order_;
   std::array<std::vector<double>, D::dims> sorted_x_;  //!< x in cell order, by coordinate
   std::vector<double> sorted_h_;                       //!< h in cell order
+  std::vector<double> cell_min_h_;                     //!< each cell's smallest h (a build)
+  std::vector<std::uint32_t> cell_max_index_;          //!< each cell's largest index (a build)
   std::vector<std::vector<std::uint16_t>> buffers_;  //!< spill buffers, one per block (rarely used)
   std::vector<std::vector<std::uint32_t>> scratch_;  //!< one particle's neighbours, per block
   std::vector<std::uint64_t> last_block_total_;      //!< each block's count in the last build
