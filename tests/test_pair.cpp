@@ -18,6 +18,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "bit_identity.hpp"
 #include "unity_namespace.hpp"
 
 namespace HVSPH_UNITY_ID {
@@ -205,9 +206,11 @@ TEST_CASE_TEMPLATE("rates_of_pair: both rates of one evaluation are rate(i, j) a
     const hvsph::PairRates<Line> both = hvsph::rates_of_pair(interaction, sa, sb, gab);
     const PairRates<I> apart = rates_of(interaction, a, b);
     // i's half is rate(i, j) bit for bit (the RZ gather uses it); so is j's half for the
-    // schemes whose pair terms are symmetric expressions, and for the fallback
+    // schemes whose pair terms are symmetric expressions, and for the fallback (where the build
+    // contracts FMAs, to round-off)
     const auto same = [](const PairRate<Line>& x, const PairRate<Line>& y) {
-      return x.drho == y.drho && x.dv[0] == y.dv[0] && x.de == y.de;
+      return same_up_to_contraction(x.drho, y.drho) && same_up_to_contraction(x.dv[0], y.dv[0]) &&
+             same_up_to_contraction(x.de, y.de);
     };
     CHECK(same(both.i, apart.ij));
     if constexpr (is_riemann<I>) {
@@ -318,9 +321,9 @@ TEST_CASE("Riemann2 with zero gradients equals first-order Riemann") {
     a.grad_p = a.grad_v = b.grad_p = b.grad_v = 0.0;
     const PairRates<Riemann> r1 = rates_of(Riemann{}, a, b);
     const PairRates<Riemann2> r2 = rates_of(Riemann2{}, a, b);
-    CHECK(r1.ij.dv[0] == r2.ij.dv[0]);
-    CHECK(r1.ij.de == r2.ij.de);
-    CHECK(r1.ij.drho == r2.ij.drho);
+    CHECK(same_up_to_contraction(r1.ij.dv[0], r2.ij.dv[0]));
+    CHECK(same_up_to_contraction(r1.ij.de, r2.ij.de));
+    CHECK(same_up_to_contraction(r1.ij.drho, r2.ij.drho));
   }
 }
 

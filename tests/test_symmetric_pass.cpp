@@ -9,6 +9,7 @@
 
 #include <hvsph/hvsph.hpp>
 
+#include "bit_identity.hpp"
 #include "jittered_lattice.hpp"
 
 #include <algorithm>
@@ -196,6 +197,7 @@ TEST_CASE("Riemann2: the symmetric gradient pass is exact for linear fields (1D,
   check_linear_fields_exact<hvsph::Space, hvsph::BruteForceSearch<hvsph::Space>>(8);
 }
 
+// (where the build contracts FMAs, to round-off: the two inline the pass into different code)
 TEST_CASE("the rate evaluator on its own gives the solver's rates, bit for bit") {
   using D = hvsph::Space;
   using I = hvsph::Riemann2;
@@ -210,9 +212,18 @@ TEST_CASE("the rate evaluator on its own gives the solver's rates, bit for bit")
   const hvsph::Rates<D>& mine = f.evaluate(p, {hvsph::IdealGas(1.4)});
   const hvsph::Rates<D>& theirs = solver.evaluate_rates();
   bool same = mine.drho.size() == theirs.drho.size();
+  // each rate's largest magnitude: the scale of its round-off
+  double scale_rho = 0.0, scale_v = 0.0, scale_e = 0.0;
   for (std::size_t i = 0; same && i < p.size(); ++i) {
-    same =
-        mine.drho[i] == theirs.drho[i] && mine.dv[i] == theirs.dv[i] && mine.de[i] == theirs.de[i];
+    scale_rho = std::max(scale_rho, std::abs(theirs.drho[i]));
+    scale_v = std::max(scale_v, theirs.dv[i].norm());
+    scale_e = std::max(scale_e, std::abs(theirs.de[i]));
+  }
+  for (std::size_t i = 0; same && i < p.size(); ++i) {
+    same = same_up_to_contraction(mine.drho[i], theirs.drho[i], scale_rho) &&
+           same_up_to_contraction(mine.de[i], theirs.de[i], scale_e);
+    for (int d = 0; d < D::dims; ++d)
+      same = same && same_up_to_contraction(mine.dv[i][d], theirs.dv[i][d], scale_v);
   }
   CHECK(same);
   CHECK(f.pair_count() == solver.pair_count());
