@@ -78,7 +78,8 @@ std::vector<Cloud<D>> clouds(std::uint32_t seed) {
     }
     out.push_back(c);
   }
-  for (const double decades : {0.5, 1.0, 2.0}) {  // uniform, spread h
+  // uniform, spread h (over 0.04 decades, a factor 1.096: pairs of close h and of distinct h)
+  for (const double decades : {0.04, 0.5, 1.0, 2.0}) {
     Cloud<D> c{"uniform, h over " + std::to_string(decades) + " decades", {}, {}};
     for (int i = 0; i < n; ++i) {
       c.x.push_back(uniform_point(-3.0, 2.0));
@@ -246,8 +247,9 @@ void compare_with_brute_force(std::uint32_t seed) {
       CHECK(differ == 0);
       CHECK(escaping.pair_count() == cells.pair_count());
     }
-    // Each pair once (build_pairs_once): with the particle of the larger h, of equal h the
-    // smaller index; the same pairs otherwise, in a list that does not depend on the coding.
+    // Each pair once (build_pairs_once): with the particle of the larger h where the two differ
+    // by more than CellList::close_h, else with the one first in cell order; the same pairs
+    // otherwise, in a list that does not depend on the coding.
     for (const std::uint32_t largest_difference : {neighbour_codes_limit, 3u}) {
       CAPTURE(largest_difference);
       hvsph::CellList<D> once(largest_difference);
@@ -255,11 +257,18 @@ void compare_with_brute_force(std::uint32_t seed) {
       CHECK(once.pairs_once());
       CHECK_FALSE(cells.pairs_once());
       CHECK(2 * once.pair_count() == cells.pair_count());
+      std::vector<std::size_t> position(n);  // in cell order
+      for (std::size_t k = 0; k < n; ++k) position[once.cell_order()[k]] = k;
       std::size_t differ = 0;
       for (std::size_t i = 0; i < n; ++i) {
         std::vector<std::uint32_t> owned;
         for (const std::uint32_t j : lists[i]) {
-          if (c.h[i] > c.h[j] || (c.h[i] == c.h[j] && i < j)) owned.push_back(j);
+          const double larger = std::max(c.h[i], c.h[j]), smaller = std::min(c.h[i], c.h[j]);
+          const bool close = larger <= hvsph::CellList<D>::close_h * smaller;
+          const bool mine = close ? position[i] < position[j] : c.h[i] > c.h[j];
+          CHECK(mine ==
+                hvsph::CellList<D>::lists_pair_first(c.h[i], c.h[j], position[i] < position[j]));
+          if (mine) owned.push_back(j);
         }
         if (sorted_neighbours(once, i) != owned) ++differ;
       }

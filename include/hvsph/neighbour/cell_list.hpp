@@ -75,11 +75,13 @@ void fill_neighbour_lists(NeighbourLists& lists, const std::vector<Vector>& x,
 //! neighbours are also neighbours in memory. Each particle i scans the cells within support·h_i
 //! for the j with h_j ≤ h_i; the pairs where j has the larger h are the transpose of those lists.
 //! So a particle of large h costs a wide scan, but it never widens the scan of the others.
-//! A scan leaves out the cells at either end of a row that hold no j it would list, known from
-//! each cell's smallest h (and, for build_pairs_once, its largest index): where h grows across
-//! the stencil, and for pairs listed once among equal h, about half the cells.
-//! build_pairs_once() keeps each pair with the particle whose scan found it (of equal h, the
-//! smaller index) and skips the transpose: the lists of a pass that evaluates each pair once.
+//! build_pairs_once() lists each pair once and skips the transpose (the lists of a pass that
+//! evaluates each pair once): with the particle of the larger h where the two differ by more than
+//! the factor `close_h`, else with the one first in cell order (lists_pair_first). Each particle
+//! then scans at support·close_h·h_i, and leaves out the cells at either end of a row that hold
+//! no j it lists: a cell before it in cell order whose smallest h is not below h_i/close_h, and a
+//! cell after it whose smallest h exceeds close_h·h_i. Where h varies by less than close_h
+//! across a kernel, the cells before i are left out: about half of the scan.
 //!
 //! Cost: one pass over the candidates (each thread appends to its own buffer, and the buffers
 //! are joined in particle order, so the lists do not depend on the thread count); the candidates
@@ -109,12 +111,22 @@ class CellList {
     build(x, h, support, false);
   }
 
-  //! The same pairs, each listed once: with the particle of the larger h (of equal h, the
-  //! smaller index), the one whose own scan finds it. For a pass that evaluates each pair once
-  //! for both particles (Solver's symmetric pass): half the codes, and no transpose.
+  //! The same pairs, each listed once (with the particle lists_pair_first names). For a pass
+  //! that evaluates each pair once for both particles (Solver's symmetric pass): half the codes,
+  //! and no transpose.
   void build_pairs_once(const std::vector<Vector>& x, const std::vector<double>& h,
                         double support) {
     build(x, h, support, true);
+  }
+
+  //! Smoothing lengths that differ by at most this factor are close: build_pairs_once lists a
+  //! pair of close h with the particle first in cell order, else with the one of larger h.
+  static constexpr double close_h = 1.0625;
+  //! Whether build_pairs_once lists the pair (i, j) with i: h_i the larger by more than close_h,
+  //! or the two close and i before j in cell order (`i_first`). Exactly one of (i, j) and (j, i).
+  static constexpr bool lists_pair_first(double h_i, double h_j, bool i_first) {
+    const bool i_larger = h_i > close_h * h_j, j_larger = h_j > close_h * h_i;
+    return i_larger || (!j_larger && i_first);
   }
 
   //! Whether the last build listed each pair once (build_pairs_once) rather than twice.
@@ -147,7 +159,7 @@ class CellList {
     const auto bytes = [](const auto& v) { return detail::capacity_bytes(v); };
     std::size_t total = bytes(lists_.offsets) + bytes(lists_.codes) + bytes(cell_of_) +
                         bytes(cell_start_) + bytes(order_) + D::dims * bytes(sorted_x_[0]) +
-                        bytes(sorted_h_) + bytes(cell_min_h_) + bytes(cell_max_index_) +
+                        bytes(sorted_h_) + bytes(cell_min_h_) + bytes(position_) +
                         bytes(narrow_length_) + bytes(block_count_) + bytes(last_entry_);
     for (const auto& b : buffers_) total += bytes(b);
     for (const auto& r : scratch_) total += bytes(r);
@@ -167,8 +179,8 @@ class CellList {
       return;
     }
     bin(x, h, support);
-    summarise_cells();
     if (each_pair_once) {
+      summarise_cells();
       gather_narrow<true>(x, h, support);
     } else {
       gather_narrow<false>(x, h, support);
@@ -246,23 +258,22 @@ class CellList {
     }
   }
 
-  //! Each cell's smallest h and largest particle index (an empty cell: h = +∞), by which a scan
-  //! leaves out the cells that hold no j it lists.
+  //! Each cell's smallest h (an empty cell: +∞), by which the scans of build_pairs_once leave
+  //! out the cells that hold no j they list, and each particle's position in cell order.
   void summarise_cells() {
     const std::size_t cells = cell_start_.size() - 1;
     cell_min_h_.resize(cells);
-    cell_max_index_.resize(cells);
     HVSPH_PARALLEL_FOR
     for (std::size_t c = 0; c < cells; ++c) {
       double min_h = std::numeric_limits<double>::infinity();
-      std::uint32_t max_index = 0;
-      for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+      for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k)
         min_h = std::min(min_h, sorted_h_[k]);
-        max_index = std::max(max_index, order_[k]);
-      }
       cell_min_h_[c] = min_h;
-      cell_max_index_[c] = max_index;
     }
+    position_.resize(order_.size());
+    HVSPH_PARALLEL_FOR
+    for (std::size_t k = 0; k < order_.size(); ++k)
+      position_[order_[k]] = static_cast<std::uint32_t>(k);
   }
 
   //! Narrow lists: for each i the j with h_j ≤ h_i within support·h_i (for pairs_once, of
@@ -315,19 +326,23 @@ class CellList {
         const double reach = support * hi;
         const double reach2 = reach * reach;
         const auto self = static_cast<std::uint32_t>(i);  // the lambda reloaded i per candidate
-        // whether cell c may hold a j that i lists (its smallest h, its largest index)
-        const auto may_list = [&](std::uint64_t c) {
+        // pairs_once: i lists j of h up to close_h·h_i (lists_pair_first), which it finds by a
+        // scan at support·close_h·h_i, and the cells of j it may list
+        [[maybe_unused]] const std::uint32_t i_position = pairs_once ? position_[i] : 0;
+        [[maybe_unused]] const double h_above = close_h * hi;
+        const auto may_list = [&](std::uint64_t c) {  // cell c may hold a j that i lists
           const double min_h = cell_min_h_[c];
-          if constexpr (pairs_once)
-            return min_h < hi || (min_h == hi && cell_max_index_[c] > self);
-          else
-            return min_h <= hi;
+          // a cell before i: only j with close_h·h_j < h_i; else any j but those of h_j >
+          // close_h·h_i
+          return cell_start_[c + 1] <= i_position ? close_h * min_h < hi : min_h <= h_above;
         };
-        visit_rows(xi, reach, [&](std::uint64_t first_cell, std::uint64_t last_cell) {
-          // the row trimmed to the cells from the first to the last that may hold a listed j
-          while (first_cell <= last_cell && !may_list(first_cell)) ++first_cell;
-          if (first_cell > last_cell) return;
-          while (!may_list(last_cell)) --last_cell;  // stops at first_cell at the latest
+        const double scan_reach = pairs_once ? support * h_above : reach;
+        visit_rows(xi, scan_reach, [&](std::uint64_t first_cell, std::uint64_t last_cell) {
+          if constexpr (pairs_once) {  // the row trimmed to the cells that may hold a listed j
+            while (first_cell <= last_cell && !may_list(first_cell)) ++first_cell;
+            if (first_cell > last_cell) return;
+            while (!may_list(last_cell)) --last_cell;  // stops at first_cell at the latest
+          }
           const std::uint32_t k_begin = cell_start_[first_cell], k_end = cell_start_[last_cell + 1];
           block_candidates += k_end - k_begin;
           if (found.size() < count + (k_end - k_begin)) {
@@ -346,10 +361,13 @@ class CellList {
             const std::uint32_t j = order[k];
             const double hj = sorted_h[k];
             out[count] = j;
-            if constexpr (pairs_once) {  // i lists (i, j) if h_j < h_i, or h_j = h_i and j > i
-              count += (static_cast<std::size_t>(hj < hi) |
-                        (static_cast<std::size_t>(hj == hi) & static_cast<std::size_t>(j > self))) &
-                       static_cast<std::size_t>(r2 < reach2);
+            if constexpr (pairs_once) {  // lists_pair_first, and within support·max(h_i, h_j)
+              const bool i_larger = hi > close_h * hj, j_larger = hj > h_above;
+              const double pair_reach = support * std::max(hi, hj);
+              count += (static_cast<std::size_t>(i_larger) |
+                        (static_cast<std::size_t>(!j_larger) &
+                         static_cast<std::size_t>(k > i_position))) &
+                       static_cast<std::size_t>(r2 < pair_reach * pair_reach);
             } else {
               count += static_cast<std::size_t>(hj <= hi) & static_cast<std::size_t>(r2 < reach2) &
                        static_cast<std::size_t>(j != self);
@@ -436,7 +454,7 @@ class CellList {
     std::vector<double>().swap(sorted_h_);
     std::vector<std::uint32_t>().swap(cell_of_);
     std::vector<double>().swap(cell_min_h_);
-    std::vector<std::uint32_t>().swap(cell_max_index_);
+    std::vector<std::uint32_t>().swap(position_);
     std::vector<std::uint32_t>().swap(narrow_length_);
     std::vector<std::uint32_t>().swap(block_count_);
     std::vector<std::uint32_t>().swap(last_entry_);
@@ -618,7 +636,7 @@ class CellList {
   std::array<std::vector<double>, D::dims> sorted_x_;  //!< x in cell order, by coordinate
   std::vector<double> sorted_h_;                       //!< h in cell order
   std::vector<double> cell_min_h_;                     //!< each cell's smallest h (a build)
-  std::vector<std::uint32_t> cell_max_index_;          //!< each cell's largest index (a build)
+  std::vector<std::uint32_t> position_;  //!< each particle's place in cell order (a build)
   std::vector<std::vector<std::uint16_t>> buffers_;  //!< spill buffers, one per block (rarely used)
   std::vector<std::vector<std::uint32_t>> scratch_;  //!< one particle's neighbours, per block
   std::vector<std::uint64_t> last_block_total_;      //!< each block's count in the last build
