@@ -276,12 +276,13 @@ class CellList {
       position_[order_[k]] = static_cast<std::uint32_t>(k);
   }
 
-  //! Narrow lists: for each i the j with h_j ≤ h_i within support·h_i (for pairs_once, of
-  //! equal h only the j > i), in one pass over the candidates, in cell order and coded as one
-  //! run. Each thread takes a contiguous block of particles and writes into its own region of
-  //! the code array, sized from the same block's codes in the last build (+1/16); the regions are
-  //! then closed up in block order, so the lists do not depend on the thread count and need no
-  //! second array. A block that outgrows its region continues in a spill buffer.
+  //! Narrow lists: for each i the j with h_j ≤ h_i within support·h_i (for pairs_once, the j
+  //! that lists_pair_first gives i, within support·max(h_i, h_j)), in one pass over the candidates,
+  //! in cell order and coded as one run. Each thread takes a contiguous block of particles and
+  //! writes into its own region of the code array, sized from the same block's codes in the last
+  //! build (+1/16); the regions are then closed up in block order, so the lists do not depend on
+  //! the thread count and need no second array. A block that outgrows its region continues in a
+  //! spill buffer.
   template <bool pairs_once>
   void gather_narrow(const std::vector<Vector>& x, const std::vector<double>& h, double support) {
     const std::size_t n = x.size();
@@ -361,12 +362,9 @@ class CellList {
             const std::uint32_t j = order[k];
             const double hj = sorted_h[k];
             out[count] = j;
-            if constexpr (pairs_once) {  // lists_pair_first, and within support·max(h_i, h_j)
-              const bool i_larger = hi > close_h * hj, j_larger = hj > h_above;
+            if constexpr (pairs_once) {  // i's pair, within support·max(h_i, h_j)
               const double pair_reach = support * std::max(hi, hj);
-              count += (static_cast<std::size_t>(i_larger) |
-                        (static_cast<std::size_t>(!j_larger) &
-                         static_cast<std::size_t>(k > i_position))) &
+              count += static_cast<std::size_t>(lists_pair_first(hi, hj, k > i_position)) &
                        static_cast<std::size_t>(r2 < pair_reach * pair_reach);
             } else {
               count += static_cast<std::size_t>(hj <= hi) & static_cast<std::size_t>(r2 < reach2) &

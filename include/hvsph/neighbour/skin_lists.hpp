@@ -77,7 +77,8 @@ double displacement_allowance(const DisplacementCell<dims>& a, const Displacemen
 //! were built: every pair within reach, in increasing j (build_pairs_once: each pair with its
 //! particle of the smaller index). So a run on them gives the same bits for any thread count
 //! and across a restart, like one on CellList; but CellList orders each list by its cells (and
-//! gives a pair to the particle of the larger h), so the sums of the two differ by round-off.
+//! gives a pair by h and cell order, CellList::lists_pair_first), so the sums of the two differ
+//! by round-off.
 //! cell_order() is CellList's (the particles are binned as CellList bins them at every build),
 //! so Solver::reorder puts the particles in the same memory order.
 //!
