@@ -428,7 +428,9 @@ TEST_CASE("CellList: a reused search gives the same lists as a fresh one, for an
   std::vector<std::size_t> sequence;
   for (std::size_t k = 0; k < sets.size(); ++k) sequence.push_back(k);
   for (std::size_t k = sets.size(); k-- > 0;) sequence.push_back(k);
-  std::vector<std::vector<std::uint32_t>> reference;         // flattened lists of the 1-thread pass
+  std::vector<std::vector<std::uint32_t>> reference;  // flattened lists of the 1-thread pass
+  // each cloud's lists by brute force, sorted, computed once (they depend on the cloud alone)
+  std::vector<std::vector<std::vector<std::uint32_t>>> brute_lists(sets.size());
   const int threads_before = hvsph::detail::team_threads();  // no solver here sets a limit
   for (int threads = 1; threads <= 3; ++threads) {
 #if defined(_OPENMP)
@@ -440,12 +442,17 @@ TEST_CASE("CellList: a reused search gives the same lists as a fresh one, for an
       CAPTURE(c.name);
       CAPTURE(threads);
       reused.build(c.x, c.h, 2.0);
-      hvsph::BruteForceSearch<Space> brute;
-      brute.build(c.x, c.h, 2.0);
+      std::vector<std::vector<std::uint32_t>>& expected = brute_lists[sequence[step]];
+      if (expected.empty()) {
+        hvsph::BruteForceSearch<Space> brute;
+        brute.build(c.x, c.h, 2.0);
+        for (std::size_t i = 0; i < c.x.size(); ++i)
+          expected.push_back(sorted_neighbours(brute, i));
+      }
       std::vector<std::uint32_t> flat;
       std::size_t mismatches = 0;
       for (std::size_t i = 0; i < c.x.size(); ++i) {
-        if (sorted_neighbours(reused, i) != sorted_neighbours(brute, i)) ++mismatches;
+        if (sorted_neighbours(reused, i) != expected[i]) ++mismatches;
         const std::vector<std::uint32_t> list = listed_neighbours(reused, i);
         flat.insert(flat.end(), list.begin(), list.end());
         flat.push_back(std::numeric_limits<std::uint32_t>::max());  // list separator

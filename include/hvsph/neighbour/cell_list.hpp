@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <numeric>
 #include <span>
@@ -122,6 +123,8 @@ class CellList {
   //! Smoothing lengths that differ by at most this factor are close: build_pairs_once lists a
   //! pair of close h with the particle first in cell order, else with the one of larger h.
   static constexpr double close_h = 1.0625;
+  //! The most cells a scan trims off each end of a row (build_pairs_once).
+  static constexpr int trim_cells = 6;
   //! Whether build_pairs_once lists the pair (i, j) with i: h_i the larger by more than close_h,
   //! or the two close and i before j in cell order (`i_first`). Exactly one of (i, j) and (j, i).
   static constexpr bool lists_pair_first(double h_i, double h_j, bool i_first) {
@@ -159,7 +162,7 @@ class CellList {
     const auto bytes = [](const auto& v) { return detail::capacity_bytes(v); };
     std::size_t total = bytes(lists_.offsets) + bytes(lists_.codes) + bytes(cell_of_) +
                         bytes(cell_start_) + bytes(order_) + D::dims * bytes(sorted_x_[0]) +
-                        bytes(sorted_h_) + bytes(cell_min_h_) + bytes(position_) +
+                        bytes(sorted_h_) + cell_min_h_cells_ * sizeof(double) + bytes(position_) +
                         bytes(narrow_length_) + bytes(block_count_) + bytes(last_entry_);
     for (const auto& b : buffers_) total += bytes(b);
     for (const auto& r : scratch_) total += bytes(r);
@@ -258,22 +261,28 @@ class CellList {
     }
   }
 
-  //! Each cell's smallest h (an empty cell: +∞), by which the scans of build_pairs_once leave
-  //! out the cells that hold no j they list, and each particle's position in cell order.
+  //! Each non-empty cell's smallest h, by which the scans of build_pairs_once leave out the
+  //! cells that hold no j they list, and each particle's position in cell order. Work and pages
+  //! touched in proportion to the particles, not the cells (a debris cloud's grid is mostly
+  //! empty): an empty cell's entry is never written nor read.
   void summarise_cells() {
-    const std::size_t cells = cell_start_.size() - 1;
-    cell_min_h_.resize(cells);
-    HVSPH_PARALLEL_FOR
-    for (std::size_t c = 0; c < cells; ++c) {
-      double min_h = std::numeric_limits<double>::infinity();
-      for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k)
-        min_h = std::min(min_h, sorted_h_[k]);
-      cell_min_h_[c] = min_h;
+    const std::size_t n = order_.size(), cells = cell_start_.size() - 1;
+    if (cell_min_h_cells_ < cells) {
+      cell_min_h_.reset(new double[cells]);  // NOLINT(cppcoreguidelines-owning-memory): no zeroing
+      cell_min_h_cells_ = cells;
     }
-    position_.resize(order_.size());
+    position_.resize(n);
     HVSPH_PARALLEL_FOR
-    for (std::size_t k = 0; k < order_.size(); ++k)
+    for (std::size_t k = 0; k < n; ++k) {
       position_[order_[k]] = static_cast<std::uint32_t>(k);
+      const std::uint32_t c = cell_of_[order_[k]];
+      if (k == cell_start_[c]) {  // the cell's first particle sums it
+        double min_h = sorted_h_[k];
+        for (std::uint32_t q = cell_start_[c] + 1; q < cell_start_[c + 1]; ++q)
+          min_h = std::min(min_h, sorted_h_[q]);
+        cell_min_h_[c] = min_h;
+      }
+    }
   }
 
   //! Narrow lists: for each i the j with h_j ≤ h_i within support·h_i (for pairs_once, the j
@@ -332,6 +341,7 @@ class CellList {
         [[maybe_unused]] const std::uint32_t i_position = pairs_once ? position_[i] : 0;
         [[maybe_unused]] const double h_above = close_h * hi;
         const auto may_list = [&](std::uint64_t c) {  // cell c may hold a j that i lists
+          if (cell_start_[c] == cell_start_[c + 1]) return false;  // empty
           const double min_h = cell_min_h_[c];
           // a cell before i: only j with close_h·h_j < h_i; else any j but those of h_j >
           // close_h·h_i
@@ -339,10 +349,15 @@ class CellList {
         };
         const double scan_reach = pairs_once ? support * h_above : reach;
         visit_rows(xi, scan_reach, [&](std::uint64_t first_cell, std::uint64_t last_cell) {
-          if constexpr (pairs_once) {  // the row trimmed to the cells that may hold a listed j
-            while (first_cell <= last_cell && !may_list(first_cell)) ++first_cell;
+          if constexpr (pairs_once) {
+            // The row trimmed at each end by at most trim_cells cells that hold no listed j: a
+            // kernel's row has a few cells, while a wide scan's row across a sparse grid (a
+            // debris cloud in vacuum) has many empty ones, whose candidates cost nothing anyway.
+            for (int t = 0; t < trim_cells && first_cell <= last_cell && !may_list(first_cell); ++t)
+              ++first_cell;
             if (first_cell > last_cell) return;
-            while (!may_list(last_cell)) --last_cell;  // stops at first_cell at the latest
+            for (int t = 0; t < trim_cells && last_cell > first_cell && !may_list(last_cell); ++t)
+              --last_cell;
           }
           const std::uint32_t k_begin = cell_start_[first_cell], k_end = cell_start_[last_cell + 1];
           block_candidates += k_end - k_begin;
@@ -451,7 +466,8 @@ class CellList {
     for (auto& coordinate : sorted_x_) std::vector<double>().swap(coordinate);
     std::vector<double>().swap(sorted_h_);
     std::vector<std::uint32_t>().swap(cell_of_);
-    std::vector<double>().swap(cell_min_h_);
+    cell_min_h_.reset();
+    cell_min_h_cells_ = 0;
     std::vector<std::uint32_t>().swap(position_);
     std::vector<std::uint32_t>().swap(narrow_length_);
     std::vector<std::uint32_t>().swap(block_count_);
@@ -633,8 +649,9 @@ class CellList {
   std::vector<std::uint32_t> order_;
   std::array<std::vector<double>, D::dims> sorted_x_;  //!< x in cell order, by coordinate
   std::vector<double> sorted_h_;                       //!< h in cell order
-  std::vector<double> cell_min_h_;                     //!< each cell's smallest h (a build)
-  std::vector<std::uint32_t> position_;  //!< each particle's place in cell order (a build)
+  std::unique_ptr<double[]> cell_min_h_;  //!< each non-empty cell's smallest h (a build)
+  std::size_t cell_min_h_cells_ = 0;      //!< cells cell_min_h_ has room for
+  std::vector<std::uint32_t> position_;   //!< each particle's place in cell order (a build)
   std::vector<std::vector<std::uint16_t>> buffers_;  //!< spill buffers, one per block (rarely used)
   std::vector<std::vector<std::uint32_t>> scratch_;  //!< one particle's neighbours, per block
   std::vector<std::uint64_t> last_block_total_;      //!< each block's count in the last build
