@@ -26,12 +26,14 @@ for file in ("bench_pair_loops", "bench_step"):
             if b.get("items_per_second"):
                 runs[b["name"]][rnd][side] = b["items_per_second"]
     ratios = []
-    print(f"| {file} | after/before (median) | range over rounds |\n|---|---|---|")
+    print(f"| {file} | after/before (median) | range over rounds | before, after (median k items/s) |\n|---|---|---|---|")
     for name, rounds in sorted(runs.items()):
         r = [d["after"] / d["before"] for d in rounds.values() if len(d) == 2]
         ratios += r
-        print(f"| {name.replace('/manual_time', '')} | {statistics.median(r):.3f} | {min(r):.3f}-{max(r):.3f} |")
-    print(f"| all | {statistics.median(ratios):.3f} (geometric mean {statistics.geometric_mean(ratios):.3f}) | |\n")
+        side = {s: statistics.median(d[s] for d in rounds.values() if s in d) / 1e3
+                for s in ("before", "after")}
+        print(f"| {name.replace('/manual_time', '')} | {statistics.median(r):.3f} | {min(r):.3f}-{max(r):.3f} | {side['before']:.0f}, {side['after']:.0f} |")
+    print(f"| all | {statistics.median(ratios):.3f} (geometric mean {statistics.geometric_mean(ratios):.3f}) | | |\n")
 PY
 }
 if [[ "${1:-}" == "--table" ]]; then

@@ -72,11 +72,10 @@ Difference difference(const EvA& a, const EvB& b) {
 //! arithmetic differently (the native preset: -march=native on a CPU with FMA).
 void check_same(const Difference& d) {
   CAPTURE(d.relative);
-#if defined(__FMA__)
-  CHECK(d.relative <= 1e-13);
-#else
-  CHECK(d.same_bits);
-#endif
+  if constexpr (contracts_fma)
+    CHECK(d.relative <= 1e-13);
+  else
+    CHECK(d.same_bits);
 }
 
 //! The lane pass against one pair at a time, both with interaction `interaction`.
@@ -97,13 +96,12 @@ void check_lanes_match(int cells, const I& interaction = {}) {
   check_same(difference<D>(lanes.evaluator(), one_by_one.evaluator()));
   bool finite = true;
   for (const double de : lanes.evaluator().rates().de) finite = finite && std::isfinite(de);
-  CHECK(finite);  // the coincident pair's lane (NaN) is left out
-#if !defined(__FMA__)
-  // a step of each: the same state
-  lanes.step();
-  one_by_one.step();
-  CHECK(first_difference(lanes.particles(), one_by_one.particles()) == lanes.particles().size());
-#endif
+  CHECK(finite);                   // the coincident pair's lane (NaN) is left out
+  if constexpr (!contracts_fma) {  // a step of each: the same state
+    lanes.step();
+    one_by_one.step();
+    CHECK(first_difference(lanes.particles(), one_by_one.particles()) == lanes.particles().size());
+  }
 }
 
 }  // namespace

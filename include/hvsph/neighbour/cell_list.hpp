@@ -162,8 +162,8 @@ class CellList {
     const auto bytes = [](const auto& v) { return detail::capacity_bytes(v); };
     std::size_t total = bytes(lists_.offsets) + bytes(lists_.codes) + bytes(cell_of_) +
                         bytes(cell_start_) + bytes(order_) + D::dims * bytes(sorted_x_[0]) +
-                        bytes(sorted_h_) + cell_min_h_cells_ * sizeof(double) + bytes(position_) +
-                        bytes(narrow_length_) + bytes(block_count_) + bytes(last_entry_);
+                        bytes(sorted_h_) + bytes(position_) + bytes(narrow_length_) +
+                        bytes(block_count_) + bytes(last_entry_);
     for (const auto& b : buffers_) total += bytes(b);
     for (const auto& r : scratch_) total += bytes(r);
     return total;
@@ -267,10 +267,7 @@ class CellList {
   //! empty): an empty cell's entry is never written nor read.
   void summarise_cells() {
     const std::size_t n = order_.size(), cells = cell_start_.size() - 1;
-    if (cell_min_h_cells_ < cells) {
-      cell_min_h_.reset(new double[cells]);  // NOLINT(cppcoreguidelines-owning-memory): no zeroing
-      cell_min_h_cells_ = cells;
-    }
+    cell_min_h_ = std::make_unique_for_overwrite<double[]>(cells);  // not zeroed
     position_.resize(n);
     HVSPH_PARALLEL_FOR
     for (std::size_t k = 0; k < n; ++k) {
@@ -467,7 +464,6 @@ class CellList {
     std::vector<double>().swap(sorted_h_);
     std::vector<std::uint32_t>().swap(cell_of_);
     cell_min_h_.reset();
-    cell_min_h_cells_ = 0;
     std::vector<std::uint32_t>().swap(position_);
     std::vector<std::uint32_t>().swap(narrow_length_);
     std::vector<std::uint32_t>().swap(block_count_);
@@ -649,8 +645,7 @@ class CellList {
   std::vector<std::uint32_t> order_;
   std::array<std::vector<double>, D::dims> sorted_x_;  //!< x in cell order, by coordinate
   std::vector<double> sorted_h_;                       //!< h in cell order
-  std::unique_ptr<double[]> cell_min_h_;  //!< each non-empty cell's smallest h (a build)
-  std::size_t cell_min_h_cells_ = 0;      //!< cells cell_min_h_ has room for
+  std::unique_ptr<double[]> cell_min_h_;  //!< each non-empty cell's smallest h (a build only)
   std::vector<std::uint32_t> position_;   //!< each particle's place in cell order (a build)
   std::vector<std::vector<std::uint16_t>> buffers_;  //!< spill buffers, one per block (rarely used)
   std::vector<std::vector<std::uint32_t>> scratch_;  //!< one particle's neighbours, per block
