@@ -171,16 +171,19 @@ inline std::string elastic_plastic_model_names() {
 }
 
 //! Every interaction the plate-impact example runs with strength model `model` (von Mises:
-//! PlateImpactInteractions; Steinberg-Guinan: SteinbergGuinanPlateInteractions). Throws
-//! std::invalid_argument naming an unknown model and the known ones.
-inline const std::vector<ElasticPlasticScheme>& elastic_plastic_schemes(
+//! PlateImpactInteractions; Steinberg-Guinan: SteinbergGuinanPlateInteractions; or other
+//! InteractionLists). Throws std::invalid_argument naming an unknown model and the known ones.
+//! A template, so that only a translation unit that calls it compiles the runs.
+template <class VonMisesInteractions = PlateImpactInteractions,
+          class SteinbergGuinanInteractions = SteinbergGuinanPlateInteractions>
+const std::vector<ElasticPlasticScheme>& elastic_plastic_schemes(
     const std::string& model = VonMises::name()) {
   static const std::vector<ElasticPlasticScheme> von_mises =
       scheme_table<ElasticPlasticScheme, detail::RunElasticPlasticImpact<VonMises>>(
-          PlateImpactInteractions{});
+          VonMisesInteractions{});
   static const std::vector<ElasticPlasticScheme> steinberg_guinan =
       scheme_table<ElasticPlasticScheme, detail::RunElasticPlasticImpact<SteinbergGuinan>>(
-          SteinbergGuinanPlateInteractions{});
+          SteinbergGuinanInteractions{});
   if (model == VonMises::name()) return von_mises;
   if (model == SteinbergGuinan::name()) return steinberg_guinan;
   throw std::invalid_argument("unknown strength model '" + model +
@@ -189,9 +192,13 @@ inline const std::vector<ElasticPlasticScheme>& elastic_plastic_schemes(
 
 //! The scheme called `name` with strength model `model`; throws std::invalid_argument listing
 //! the known names.
-inline const ElasticPlasticScheme& elastic_plastic_scheme(
-    const std::string& name, const std::string& model = VonMises::name()) {
-  return detail::find_named(elastic_plastic_schemes(model), name, "interaction");
+template <class VonMisesInteractions = PlateImpactInteractions,
+          class SteinbergGuinanInteractions = SteinbergGuinanPlateInteractions>
+const ElasticPlasticScheme& elastic_plastic_scheme(const std::string& name,
+                                                   const std::string& model = VonMises::name()) {
+  return detail::find_named(
+      elastic_plastic_schemes<VonMisesInteractions, SteinbergGuinanInteractions>(model), name,
+      "interaction");
 }
 
 }  // namespace hvsph

@@ -524,16 +524,20 @@ struct RunPlateImpact {
 };
 }  // namespace detail
 
-//! Every interaction the plate-impact example can run (PlateImpactInteractions).
-inline const std::vector<PlateImpactScheme>& plate_impact_schemes() {
+//! Every interaction the plate-impact example can run (PlateImpactInteractions), or those of
+//! another InteractionList. A template, so that only a translation unit that calls it compiles
+//! the runs.
+template <class Interactions = PlateImpactInteractions>
+const std::vector<PlateImpactScheme>& plate_impact_schemes() {
   static const std::vector<PlateImpactScheme> schemes =
-      scheme_table<PlateImpactScheme, detail::RunPlateImpact>(PlateImpactInteractions{});
+      scheme_table<PlateImpactScheme, detail::RunPlateImpact>(Interactions{});
   return schemes;
 }
 
 //! The scheme called `name`; throws std::invalid_argument listing the known names.
-inline const PlateImpactScheme& plate_impact_scheme(const std::string& name) {
-  return detail::find_named(plate_impact_schemes(), name, "interaction");
+template <class Interactions = PlateImpactInteractions>
+const PlateImpactScheme& plate_impact_scheme(const std::string& name) {
+  return detail::find_named(plate_impact_schemes<Interactions>(), name, "interaction");
 }
 
 }  // namespace hvsph

@@ -164,16 +164,20 @@ struct RunShockTube {
 };
 }  // namespace detail
 
-//! Every interaction the shock-tube examples and studies can run (ShockTubeInteractions).
-inline const std::vector<ShockTubeScheme>& shock_tube_schemes() {
+//! Every interaction the shock-tube examples and studies can run (ShockTubeInteractions), or
+//! those of another InteractionList. A template, so that only a translation unit that calls it
+//! compiles the runs (about 1.6 s of every unit that includes hvsph.hpp otherwise).
+template <class Interactions = ShockTubeInteractions>
+const std::vector<ShockTubeScheme>& shock_tube_schemes() {
   static const std::vector<ShockTubeScheme> schemes =
-      scheme_table<ShockTubeScheme, detail::RunShockTube>(ShockTubeInteractions{});
+      scheme_table<ShockTubeScheme, detail::RunShockTube>(Interactions{});
   return schemes;
 }
 
 //! The scheme called `name`; throws std::invalid_argument listing the known names.
-inline const ShockTubeScheme& shock_tube_scheme(const std::string& name) {
-  return detail::find_named(shock_tube_schemes(), name, "interaction");
+template <class Interactions = ShockTubeInteractions>
+const ShockTubeScheme& shock_tube_scheme(const std::string& name) {
+  return detail::find_named(shock_tube_schemes<Interactions>(), name, "interaction");
 }
 
 }  // namespace hvsph
