@@ -4,7 +4,8 @@
 // without gradients, with CellList (each pair listed once) and with BruteForceSearch (both
 // entries, the later ones taken); Riemann2 (both entries, gradients) agrees between the two
 // searches. Momentum is exchanged pair by pair, so Σ m dv/dt vanishes to round-off. The rate
-// evaluator, used on its own, gives the solver's rates bit for bit.
+// evaluator, used on its own, gives the solver's rates bit for bit. The pass's blocks hand each
+// particle its pairs in the order of their colours, for any thread count.
 #include <doctest/doctest.h>
 
 #include <hvsph/hvsph.hpp>
@@ -14,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <random>
 #include <type_traits>
 #include <vector>
 
@@ -227,6 +230,71 @@ TEST_CASE("the rate evaluator on its own gives the solver's rates, bit for bit")
   }
   CHECK(same);
   CHECK(f.pair_count() == solver.pair_count());
+}
+
+namespace {
+
+//! Who adds to each particle, in order, when the symmetric pass visits the owners of `search`
+//! (pair_pass.hpp): the owner i itself, then i at each j it owns.
+template <bool pairs_once, class S>
+std::vector<std::vector<std::uint32_t>> arrivals_in_blocks(const S& search, std::size_t n) {
+  std::vector<std::vector<std::uint32_t>> arrivals(n);
+  hvsph::for_each_owner_in_blocks<pairs_once>(
+      search, n, [&](std::size_t i, hvsph::NeighbourBuffer& buffer) {
+        arrivals[i].push_back(static_cast<std::uint32_t>(i));
+        for (const std::uint32_t j : hvsph::owned_neighbours_of<pairs_once>(search, i, buffer))
+          arrivals[j].push_back(static_cast<std::uint32_t>(i));
+      });
+  return arrivals;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "the pass's blocks: each particle receives its pairs in colour order, for any thread count") {
+  using Space = hvsph::Cartesian<3>;
+  // 8000 particles in memory order, h over a factor 1.56: blocks of one colour run at once
+  const hvsph::Particles<Space> p = lattice<Space>(20, 11);
+  const std::size_t n = p.size();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> spread(0.8, 1.25);  // beyond CellList::close_h
+  std::vector<double> h(n);
+  for (double& value : h) value = 1.2 / 20 * spread(rng);
+  const auto check = [&]<bool pairs_once>(const auto& search, std::size_t colours) {
+    const hvsph::PassBlocks split = hvsph::pass_blocks<pairs_once>(search, n);
+    CHECK(split.colours == colours);
+    const std::size_t blocks = (n + split.size - 1) / split.size;
+    REQUIRE(blocks >= 2 * colours);  // blocks of one colour that run at once
+    // the order the colours fix, stated independently: colour after colour, block after block
+    std::vector<std::vector<std::uint32_t>> expected(n);
+    hvsph::NeighbourBuffer buffer;
+    for (std::size_t colour = 0; colour < split.colours; ++colour) {
+      for (std::size_t b = colour; b < blocks; b += split.colours) {
+        for (std::size_t i = b * split.size; i < std::min(n, (b + 1) * split.size); ++i) {
+          expected[i].push_back(static_cast<std::uint32_t>(i));
+          for (const std::uint32_t j : hvsph::owned_neighbours_of<pairs_once>(search, i, buffer))
+            expected[j].push_back(static_cast<std::uint32_t>(i));
+        }
+      }
+    }
+    for (int threads = 1; threads <= 3; ++threads) {
+      CAPTURE(threads);
+#if defined(_OPENMP)
+      omp_set_num_threads(threads);
+#endif
+      for (int repeat = 0; repeat < 3; ++repeat)
+        CHECK(arrivals_in_blocks<pairs_once>(search, n) == expected);
+    }
+  };
+  const int threads_before = hvsph::detail::team_threads();
+  hvsph::CellList<Space> once, both;
+  once.build_pairs_once(p.x, h, 2.0);  // some pairs listed with the earlier particle: 3 colours
+  check.template operator()<true>(once, 3);
+  both.build(p.x, h, 2.0);  // each pair both ways, the later j taken: 2 colours
+  check.template operator()<false>(both, 2);
+#if defined(_OPENMP)
+  omp_set_num_threads(threads_before);
+#endif
 }
 
 }  // namespace HVSPH_UNITY_ID

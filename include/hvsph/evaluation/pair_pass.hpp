@@ -86,23 +86,43 @@ PassBlocks pass_blocks(const S& search, std::size_t n) {
 //! Calls add_pairs_of(i, buffer) for every particle i < n, in the blocks and colours of
 //! pass_blocks(): a call may add to the sums of i and of every j that i owns, and each particle
 //! receives its pairs in an order the lists alone fix (the same bits for any thread count).
+//! With OpenMP each block is a task, created colour by colour, that depends on the blocks it
+//! writes to: two blocks that write to one particle (fewer than three blocks apart) run in the
+//! order of their colours, as after a barrier between the colours, but a block need not wait for
+//! the blocks of earlier colours that it shares no particle with. Where a colour has few blocks
+//! (10^4 particles: 3 or 4), the threads no longer idle at its end.
 template <bool pairs_once, class S, class F>
 void for_each_owner_in_blocks(const S& search, std::size_t n, F&& add_pairs_of) {
   const PassBlocks split = pass_blocks<pairs_once>(search, n);
   const std::size_t size = split.size, colours = split.colours;
   const std::size_t blocks = (n + size - 1) / size;
-  HVSPH_PRAGMA(omp parallel HVSPH_TEAM) {  // one decoding buffer per thread
-    NeighbourBuffer buffer;
-    for (std::size_t colour = 0; colour < colours; ++colour) {
-      HVSPH_PRAGMA(omp for schedule(dynamic, 1))
-      for (std::size_t k = 0; k < (blocks + colours - 1 - colour) / colours; ++k) {
-        const std::size_t b = colours * k + colour;
-        for (std::size_t i = b * size; i < std::min(n, (b + 1) * size); ++i) {
-          add_pairs_of(i, buffer);
+  const auto add_block = [&](std::size_t b, NeighbourBuffer& buffer) {
+    for (std::size_t i = b * size; i < std::min(n, (b + 1) * size); ++i) add_pairs_of(i, buffer);
+  };
+#if defined(_OPENMP)
+  // written[b + 1]: block b's particles, which blocks b - 1 (with three colours), b and b + 1
+  // write to
+  std::vector<char> written(blocks + 2);
+  std::vector<NeighbourBuffer> buffers;  // one decoding buffer per thread
+  char* const w = written.data();
+  HVSPH_PRAGMA(omp parallel HVSPH_TEAM) {
+    HVSPH_PRAGMA(omp single) {
+      buffers.resize(static_cast<std::size_t>(omp_get_num_threads()));
+      for (std::size_t colour = 0; colour < colours; ++colour) {
+        for (std::size_t b = colour; b < blocks; b += colours) {
+          const std::size_t first = colours == 3 ? b : b + 1;  // the first block b writes to, + 1
+          HVSPH_PRAGMA(omp task firstprivate(b) depend(inout : w[first], w[b + 1], w[b + 2]))
+          add_block(b, buffers[static_cast<std::size_t>(omp_get_thread_num())]);
         }
-      }  // the implied barrier: one colour after the other
-    }
+      }
+    }  // the single's barrier: every task done
   }
+#else
+  NeighbourBuffer buffer;
+  for (std::size_t colour = 0; colour < colours; ++colour) {
+    for (std::size_t b = colour; b < blocks; b += colours) add_block(b, buffer);
+  }
+#endif
 }
 
 }  // namespace hvsph
