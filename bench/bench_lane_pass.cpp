@@ -30,30 +30,13 @@ void pair_pass(benchmark::State& state) {
   bench::timed_rates(state, solver);
 }
 
-//! Steps after which a benchmark starts again from the lattice, before the cube's corners thin
-//! out (as bench_step.cpp).
-constexpr std::size_t fresh_after = 40;
-
 template <class I>
 void step(benchmark::State& state) {
   if (!bench::set_threads(state, state.range(2))) return;
-  const auto make = [&] {
+  bench::timed_steps(state, [&] {
     return bench::make_solver<Space, I>(static_cast<std::size_t>(state.range(0)),
                                         static_cast<double>(state.range(1)) / 100.0);
-  };
-  auto solver = make();
-  solver.step();  // warm-up: the step's buffers
-  for (auto _ : state) {
-    if (solver.steps() >= fresh_after) {  // untimed
-      solver = make();
-      solver.step();
-    }
-    const auto t0 = bench::Clock::now();
-    solver.step();
-    state.SetIterationTime(bench::seconds_since(t0));
-  }
-  state.SetItemsProcessed(state.iterations() *
-                          static_cast<std::int64_t>(std::as_const(solver).particles().size()));
+  });
 }
 
 void sizes(benchmark::internal::Benchmark* b) {

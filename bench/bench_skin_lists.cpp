@@ -32,9 +32,6 @@ namespace {
 using hvsph::Axisymmetric;
 using hvsph::Space;
 
-//! Steps after which a lattice benchmark starts again (bench_step's `fresh_after`).
-constexpr std::size_t fresh_after = 40;
-
 template <class S>
 double fresh_share_of(const S& search) {
   if constexpr (requires { search.fresh_builds(); })
@@ -59,27 +56,16 @@ void step(benchmark::State& state) {
   };
   const std::size_t before = bench::heap::live_bytes();
   bench::heap::reset_peak();
-  auto solver = make();
-  solver.step();  // warm-up, as bench_step's
   double fresh = 0.0, peak = 0.0;
   int runs = 0;
-  for (auto _ : state) {
-    if (solver.steps() >= fresh_after) {  // untimed: a fresh lattice (bench_step's module comment)
-      if (runs == 0) peak = static_cast<double>(bench::heap::peak_bytes() - before);
-      fresh += fresh_share_of(solver.search());
-      ++runs;
-      solver = make();
-      solver.step();
-    }
-    const auto t0 = bench::Clock::now();
-    solver.step();
-    state.SetIterationTime(bench::seconds_since(t0));
-  }
-  if (runs == 0) peak = static_cast<double>(bench::heap::peak_bytes() - before);
-  fresh += fresh_share_of(solver.search());
-  ++runs;
-  const std::size_t n = std::as_const(solver).particles().size();
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+  const auto end_of_run = [&](const auto& solver) {  // the peak of the first run
+    if (runs == 0) peak = static_cast<double>(bench::heap::peak_bytes() - before);
+    fresh += fresh_share_of(solver.search());
+    ++runs;
+  };
+  const auto solver = bench::timed_steps(state, make, true, end_of_run, [](const auto&, double) {});
+  end_of_run(solver);
+  const std::size_t n = solver.particles().size();
   state.counters["n"] = static_cast<double>(n);
   state.counters["pairs_per_particle"] =
       static_cast<double>(solver.pair_count()) / static_cast<double>(n);

@@ -37,9 +37,6 @@ namespace {
 
 using hvsph::Space;
 
-//! Steps after which a benchmark starts again from the lattice (t ≈ 0.3 at η = 1.2 and 1.44).
-constexpr std::size_t fresh_after = 40;
-
 //! Lowest index of a particle with a non-finite x, v, ρ or e or ρ ≤ 0 (n if none): the
 //! condition of Solver::valid as a min-reduction, as in Solver::step.
 std::size_t first_invalid(const hvsph::Particles<Space>& p) {
@@ -69,31 +66,18 @@ void step(benchmark::State& state) {
                                         static_cast<double>(state.range(1)) / 100.0, {},
                                         integrator);
   };
-  auto solver = make();
-  // warm-up: allocates the step's buffers and gives the leapfrog the evaluation its steps start
-  // from. Not skipped at 10^6 either, where a step is longer than the minimum time and the one
-  // timed iteration would be the first step: 5 % (1 thread) and 12-16 % (2 threads) slower than
-  // the later ones there (docs/performance.md, "Threads: finer blocks ...").
-  solver.step();
   double t_step = 0.0, t_check = 0.0;
-  for (auto _ : state) {
-    if (restarts && solver.steps() >= fresh_after) {  // untimed: a fresh lattice before the cube's
-      solver = make();                                // corners thin out (module comment)
-      solver.step();
-    }
-    const auto t0 = bench::Clock::now();
-    solver.step();
-    const double t = bench::seconds_since(t0);
-    state.SetIterationTime(t);
-    t_step += t;
-    const auto t1 = bench::Clock::now();
-    for (int stage = 0; stage < 2; ++stage) {
-      benchmark::DoNotOptimize(first_invalid(std::as_const(solver).particles()));
-    }
-    t_check += bench::seconds_since(t1);
-  }
-  const std::size_t n = std::as_const(solver).particles().size();
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+  const auto solver = bench::timed_steps(
+      state, make, restarts, [](const auto&) {},
+      [&](const auto& stepped, double t) {
+        t_step += t;
+        const auto t1 = bench::Clock::now();
+        for (int stage = 0; stage < 2; ++stage) {
+          benchmark::DoNotOptimize(first_invalid(stepped.particles()));
+        }
+        t_check += bench::seconds_since(t1);
+      });
+  const std::size_t n = solver.particles().size();
   state.counters["n"] = static_cast<double>(n);
   state.counters["pairs_per_particle"] =
       static_cast<double>(solver.pair_count()) / static_cast<double>(n);

@@ -28,6 +28,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <hvsph/hvsph.hpp>
@@ -161,6 +162,47 @@ void timed_rates(benchmark::State& state, S& solver) {
   state.counters["pairs_per_particle"] = static_cast<double>(pairs) / static_cast<double>(n);
   state.counters["build_share"] = 1.0 - t_loop / t_eval;
   state.counters["pairs_per_s_excl_build"] = iterations * static_cast<double>(pairs) / t_loop;
+}
+
+//! Steps after which a step benchmark starts again from the lattice (t ≈ 0.3 at η = 1.2 and
+//! 1.44), before the cube's corners thin out.
+inline constexpr std::size_t fresh_after = 40;
+
+//! The timed loop of a step benchmark (manual time = wall time of Solver::step()) on make()'s
+//! solver, after one untimed step: it allocates the step's buffers and gives the leapfrog the
+//! evaluation its steps start from (not skipped at 10^6 either, where a step is longer than the
+//! minimum time and the one timed iteration would be the first step: 5 % (1 thread) and 12-16 %
+//! (2 threads) slower than the later ones there). With `restarts`, every fresh_after steps
+//! `before_restart(solver)`, then a fresh solver from make() and its first step, all untimed;
+//! after each timed step `after_step(solver, seconds)`, untimed. Items are particle·steps.
+//! Returns the last solver.
+template <class Make, class BeforeRestart, class AfterStep>
+auto timed_steps(benchmark::State& state, const Make& make, bool restarts,
+                 BeforeRestart&& before_restart, AfterStep&& after_step) {
+  auto solver = make();
+  solver.step();
+  for (auto _ : state) {
+    if (restarts && solver.steps() >= fresh_after) {
+      before_restart(solver);
+      solver = make();
+      solver.step();
+    }
+    const auto t0 = Clock::now();
+    solver.step();
+    const double t = seconds_since(t0);
+    state.SetIterationTime(t);
+    after_step(solver, t);
+  }
+  state.SetItemsProcessed(state.iterations() *
+                          static_cast<std::int64_t>(std::as_const(solver).particles().size()));
+  return solver;
+}
+
+//! timed_steps with restarts and nothing before a restart or after a step.
+template <class Make>
+auto timed_steps(benchmark::State& state, const Make& make) {
+  return timed_steps(
+      state, make, true, [](const auto&) {}, [](const auto&, double) {});
 }
 
 }  // namespace bench
