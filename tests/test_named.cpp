@@ -149,4 +149,21 @@ TEST_CASE("named: every program's subset is drawn from the one table") {
   }
 }
 
+TEST_CASE("named: a scene's table of runs over a list of the user's own") {
+  using Mine = hvsph::InteractionList<hvsph::RiemannSum, hvsph::Standard<>>;
+  CHECK(names_of(hvsph::shock_tube_schemes<Mine>()) ==
+        std::vector<std::string>{"riemann-sum", "standard"});
+  // the same compiled run as the default table's
+  const bool same_run =
+      hvsph::shock_tube_scheme<Mine>("standard").run == hvsph::shock_tube_scheme("standard").run;
+  CHECK(same_run);
+  std::string message;
+  try {
+    (void)hvsph::plate_impact_scheme<Mine>("riemann");  // in the default table, not in Mine
+  } catch (const std::invalid_argument& e) {
+    message = e.what();
+  }
+  CHECK(message.find("riemann-sum, standard") != std::string::npos);
+}
+
 }  // namespace HVSPH_UNITY_ID
