@@ -28,6 +28,8 @@
 // x, v, ρ, e again where the fused check finds them in registers, so this is an upper bound of
 // the check's cost in a step (the issue: at most 2 %).
 // state_check/n:<asked>/threads:<t> times the standalone check alone (time_per_particle, seconds).
+// pass_blocks: the blocks the symmetric pass split the particles into after each timed step,
+// averaged (evaluation/pair_pass.hpp; a colour's third of them is what the threads share).
 #include <algorithm>
 #include <utility>
 
@@ -51,6 +53,16 @@ std::size_t first_invalid(const hvsph::Particles<Space>& p) {
   return bad;
 }
 
+//! The blocks the symmetric pass split the particles into on the solver's last lists
+//! (evaluation/pair_pass.hpp): a colour's share of them is what the threads divide.
+template <class S>
+std::size_t pass_blocks_of(const S& solver) {
+  using Evaluator = typename S::Evaluator;
+  const std::size_t n = solver.particles().size();
+  const hvsph::PassBlocks split = hvsph::pass_blocks<Evaluator::pairs_once>(solver.search(), n);
+  return (n + split.size - 1) / split.size;
+}
+
 //! riemann-sum with the mass-weighted continuity in place of the kernel sum.
 using RiemannMass = hvsph::RiemannContact<hvsph::PiecewiseConstant, hvsph::MassContinuity,
                                           hvsph::AcousticContactPressure, hvsph::TwoShockSolver,
@@ -66,11 +78,12 @@ void step(benchmark::State& state) {
                                         static_cast<double>(state.range(1)) / 100.0, {},
                                         integrator);
   };
-  double t_step = 0.0, t_check = 0.0;
+  double t_step = 0.0, t_check = 0.0, blocks = 0.0;
   const auto solver = bench::timed_steps(
       state, make, restarts, [](const auto&) {},
       [&](const auto& stepped, double t) {
         t_step += t;
+        blocks += static_cast<double>(pass_blocks_of(stepped));
         const auto t1 = bench::Clock::now();
         for (int stage = 0; stage < 2; ++stage) {
           benchmark::DoNotOptimize(first_invalid(stepped.particles()));
@@ -82,6 +95,7 @@ void step(benchmark::State& state) {
   state.counters["pairs_per_particle"] =
       static_cast<double>(solver.pair_count()) / static_cast<double>(n);
   state.counters["check_share"] = t_check / t_step;
+  state.counters["pass_blocks"] = blocks / static_cast<double>(state.iterations());
   state.counters["bytes_per_particle"] = bench::bytes_per_particle(solver);
 }
 
