@@ -29,7 +29,8 @@
 // the check's cost in a step (the issue: at most 2 %).
 // state_check/n:<asked>/threads:<t> times the standalone check alone (time_per_particle, seconds).
 // pass_blocks: the blocks the symmetric pass split the particles into after each timed step,
-// averaged (evaluation/pair_pass.hpp; a colour's third of them is what the threads share).
+// averaged (evaluation/pair_pass.hpp); the threads share a colour's blocks, a third of them (a
+// half with two colours).
 #include <algorithm>
 #include <utility>
 
@@ -54,13 +55,12 @@ std::size_t first_invalid(const hvsph::Particles<Space>& p) {
 }
 
 //! The blocks the symmetric pass split the particles into on the solver's last lists
-//! (evaluation/pair_pass.hpp): a colour's share of them is what the threads divide.
+//! (evaluation/pair_pass.hpp).
 template <class S>
 std::size_t pass_blocks_of(const S& solver) {
   using Evaluator = typename S::Evaluator;
   const std::size_t n = solver.particles().size();
-  const hvsph::PassBlocks split = hvsph::pass_blocks<Evaluator::pairs_once>(solver.search(), n);
-  return (n + split.size - 1) / split.size;
+  return hvsph::pass_blocks<Evaluator::pairs_once>(solver.search(), n).count(n);
 }
 
 //! riemann-sum with the mass-weighted continuity in place of the kernel sum.

@@ -263,7 +263,7 @@ TEST_CASE(
   const auto check = [&]<bool pairs_once>(const auto& search, std::size_t colours) {
     const hvsph::PassBlocks split = hvsph::pass_blocks<pairs_once>(search, n);
     CHECK(split.colours == colours);
-    const std::size_t blocks = (n + split.size - 1) / split.size;
+    const std::size_t blocks = split.count(n);
     REQUIRE(blocks >= 2 * colours);  // blocks of one colour that run at once
     // the order the colours fix, stated independently: colour after colour, block after block
     std::vector<std::vector<std::uint32_t>> expected(n);
@@ -286,7 +286,7 @@ TEST_CASE(
         CHECK(arrivals_in_blocks<pairs_once>(search, n) == expected);
     }
   };
-  const int threads_before = hvsph::detail::team_threads();
+  [[maybe_unused]] const int threads_before = hvsph::detail::team_threads();
   hvsph::CellList<Space> once, both;
   once.build_pairs_once(p.x, h, 2.0);  // some pairs listed with the earlier particle: 3 colours
   check.template operator()<true>(once, 3);

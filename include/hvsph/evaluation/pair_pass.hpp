@@ -56,6 +56,8 @@ std::span<const std::uint32_t> owned_neighbours_of(const S& search, std::size_t 
 struct PassBlocks {
   std::size_t size;     //!< particles a block
   std::size_t colours;  //!< 3, or 2 when every j > i
+  //! The blocks of n particles (the last one may be short).
+  std::size_t count(std::size_t n) const { return (n + size - 1) / size; }
 };
 
 //! The PassBlocks of the n particles of `search`'s last build.
@@ -89,13 +91,14 @@ PassBlocks pass_blocks(const S& search, std::size_t n) {
 //! With OpenMP each block is a task, created colour by colour, that depends on the blocks it
 //! writes to: two blocks that write to one particle (fewer than three blocks apart) run in the
 //! order of their colours, as after a barrier between the colours, but a block need not wait for
-//! the blocks of earlier colours that it shares no particle with. Where a colour has few blocks
-//! (10^4 particles: 3 or 4), the threads no longer idle at its end.
+//! the blocks of earlier colours that it shares no particle with (on the 10^5 lattice, 2 threads,
+//! about half the waiting of the barriers; where a colour has under two blocks, as at 10^4 with
+//! the summation density, a thread still waits: docs/performance-notes.md).
 template <bool pairs_once, class S, class F>
 void for_each_owner_in_blocks(const S& search, std::size_t n, F&& add_pairs_of) {
   const PassBlocks split = pass_blocks<pairs_once>(search, n);
   const std::size_t size = split.size, colours = split.colours;
-  const std::size_t blocks = (n + size - 1) / size;
+  const std::size_t blocks = split.count(n);
   const auto add_block = [&](std::size_t b, NeighbourBuffer& buffer) {
     for (std::size_t i = b * size; i < std::min(n, (b + 1) * size); ++i) add_pairs_of(i, buffer);
   };
